@@ -1,0 +1,56 @@
+# granchain: `make demo` sets everything up and runs the paper's six-sphere chain;
+# `make test` sets up (when needed), lints and runs the tests.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+BUILD := build/msg_defs
+# DDS traffic stays on this machine unless the user says otherwise.
+export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
+export NUMBA_CACHE_DIR ?= $(CURDIR)/build/numba-cache
+export MPLBACKEND ?= Agg
+
+.PHONY: setup demo test test-hard lint bench clean
+
+setup: $(VENV)/.installed
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+
+$(VENV)/.deps: requirements.txt | $(BIN)/python
+	$(BIN)/pip install --quiet -r requirements.txt
+	$(BIN)/rerun analytics disable >/dev/null 2>&1 || true
+	touch $@
+
+# The interface package granchain_msgs, built with plain CMake into the venv's ROS prefix.
+$(VENV)/.msgs: $(VENV)/.deps msg_defs/CMakeLists.txt msg_defs/package.xml $(wildcard msg_defs/msg/*.msg msg_defs/srv/*.srv)
+	rm -rf $(BUILD)
+	AMENT_PREFIX_PATH=$(abspath $(VENV)) PATH=$(abspath $(BIN)):$$PATH cmake -S msg_defs -B $(BUILD) \
+		-DCMAKE_PREFIX_PATH=$(abspath $(VENV)) -DCMAKE_INSTALL_PREFIX=$(abspath $(VENV)) \
+		-DPython3_EXECUTABLE=$(abspath $(BIN))/python -DBUILD_TESTING=OFF >$(BUILD).log 2>&1 \
+		|| { tail -40 $(BUILD).log; exit 1; }
+	cmake --build $(BUILD) -j2 >>$(BUILD).log 2>&1 || { tail -40 $(BUILD).log; exit 1; }
+	cmake --install $(BUILD) >>$(BUILD).log 2>&1 || { tail -40 $(BUILD).log; exit 1; }
+	touch $@
+
+$(VENV)/.installed: $(VENV)/.msgs setup.py package.xml
+	$(BIN)/pip install --quiet --no-deps --no-build-isolation -e .
+	touch $@
+
+demo: setup
+	$(BIN)/granchain simulate paper-6 --plot paper-6.png
+
+lint: setup
+	$(BIN)/ruff check granchain_ros tests
+	$(BIN)/ruff format --check granchain_ros tests
+
+test: setup lint
+	$(BIN)/python -m pytest -q
+
+test-hard: setup
+	$(BIN)/python -m pytest -q -m hard -s
+
+bench: setup
+	$(BIN)/granchain bench throughput
+
+clean:
+	rm -rf $(VENV) build

@@ -1,0 +1,104 @@
+"""The paper's amplitude spectrum, its spectral lines and the period of an impulse train."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import find_peaks
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    frequencies: np.ndarray  # Hz
+    amplitudes: np.ndarray  # same unit as the signal
+
+
+def amplitude_spectrum(signal: np.ndarray, sample_rate: float, pad_to: int | None = None) -> Spectrum:
+    """Vector magnitude of the two Fourier-series coefficients at each frequency (the paper's Sec. II).
+
+    For x(t) = a0 + sum_k (a_k cos + b_k sin), amplitude_k = sqrt(a_k^2 + b_k^2) = 2 |X_k| / N
+    (and |X_0| / N at DC), with X the FFT of the N samples. `pad_to` zero-pads for a finer
+    frequency grid; amplitudes stay normalised to the real number of samples.
+    """
+    x = np.asarray(signal, dtype=float)
+    n = len(x)
+    if n < 2:
+        raise ValueError("a spectrum needs at least two samples")
+    size = max(n, pad_to or n)
+    coefficients = np.fft.rfft(x, n=size)
+    amplitudes = 2.0 * np.abs(coefficients) / n
+    amplitudes[0] /= 2.0
+    if size % 2 == 0:
+        amplitudes[-1] /= 2.0
+    return Spectrum(np.fft.rfftfreq(size, d=1.0 / sample_rate), amplitudes)
+
+
+@dataclass(frozen=True)
+class Lines:
+    frequencies: np.ndarray  # Hz, ascending
+    amplitudes: np.ndarray
+
+    @property
+    def lowest(self) -> float:
+        """Frequency of the lowest line [Hz] (nan when there is none)."""
+        return float(self.frequencies[0]) if len(self.frequencies) else float("nan")
+
+
+def spectral_lines(
+    spectrum: Spectrum,
+    relative_height: float = 0.25,
+    min_frequency: float = 5.0e3,
+    max_frequency: float | None = None,
+) -> Lines:
+    """Peaks of an amplitude spectrum at least `relative_height` of its largest peak.
+
+    Peaks below `min_frequency` (DC drift, slow offsets) are ignored. Each line's frequency
+    is refined by a parabola through the peak and its neighbours.
+    """
+    f, a = spectrum.frequencies, spectrum.amplitudes
+    band = f >= min_frequency
+    if max_frequency is not None:
+        band &= f <= max_frequency
+    if not band.any() or not np.any(a[band] > 0):
+        return Lines(np.zeros(0), np.zeros(0))
+    top = a[band].max()
+    peaks, _ = find_peaks(a, height=relative_height * top, prominence=0.5 * relative_height * top)
+    peaks = peaks[band[peaks]]
+    freqs, amps = [], []
+    df = f[1] - f[0]
+    for p in peaks:
+        if 0 < p < len(a) - 1:
+            left, mid, right = a[p - 1], a[p], a[p + 1]
+            curvature = left - 2.0 * mid + right
+            shift = 0.5 * (left - right) / curvature if curvature != 0 else 0.0
+            freqs.append(f[p] + shift * df)
+            amps.append(mid - 0.25 * (left - right) * shift)
+        else:
+            freqs.append(f[p])
+            amps.append(a[p])
+    return Lines(np.asarray(freqs), np.asarray(amps))
+
+
+def impulse_period(signal: np.ndarray, sample_rate: float, relative_height: float = 0.5) -> float:
+    """Median spacing [s] of the impulses of a train: peaks above `relative_height` of the largest.
+
+    Returns nan when fewer than two impulses are found.
+    """
+    x = np.asarray(signal, dtype=float)
+    if len(x) < 3 or not np.any(x > 0):
+        return float("nan")
+    peaks, _ = find_peaks(x, height=relative_height * x.max(), distance=max(1, int(2.0e-6 * sample_rate)))
+    if len(peaks) < 2:
+        return float("nan")
+    return float(np.median(np.diff(peaks))) / sample_rate
+
+
+def locking_order(lowest_line: float, drive_frequency: float, tolerance: float = 0.05) -> int | None:
+    """k when the lowest line sits at drive_frequency / k (within `tolerance` relative), else None."""
+    if not np.isfinite(lowest_line) or lowest_line <= 0:
+        return None
+    k = round(drive_frequency / lowest_line)
+    if k >= 1 and abs(drive_frequency / k - lowest_line) <= tolerance * drive_frequency / k:
+        return int(k)
+    return None

@@ -1,0 +1,146 @@
+"""The `granchain` command."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from collections.abc import Sequence
+
+# DDS traffic stays on this machine unless the user has said otherwise.
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+from .errors import SceneError, SimulationError  # noqa: E402
+
+EXIT_BAD_INPUT = 2
+
+
+class ProgressBar:
+    """A progress bar on stderr that appears only once a run has taken more than `delay` seconds."""
+
+    def __init__(self, label: str, delay: float = 1.0, width: int = 30) -> None:
+        self.label = label
+        self.delay = delay
+        self.width = width
+        self.start = time.perf_counter()
+        self.shown = False
+        self.tty = sys.stderr.isatty()
+        self.last_quarter = -1
+
+    def __call__(self, fraction: float) -> None:
+        elapsed = time.perf_counter() - self.start
+        if elapsed < self.delay and fraction < 1.0:
+            return
+        if elapsed < self.delay and not self.shown:
+            return
+        self.shown = True
+        if not self.tty:  # a log file gets a line per quarter, not a redrawn bar
+            quarter = int(4 * fraction)
+            if quarter == self.last_quarter:
+                return
+            self.last_quarter = quarter
+        filled = int(round(self.width * fraction))
+        eta = elapsed / fraction - elapsed if fraction > 0 else float("nan")
+        bar = "#" * filled + "-" * (self.width - filled)
+        start = "\r" if self.tty else ""
+        sys.stderr.write(f"{start}{self.label} [{bar}] {100 * fraction:5.1f}%  {elapsed:6.1f} s, {eta:5.1f} s left")
+        if fraction >= 1.0 or not self.tty:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+def _overrides(pairs: Sequence[str]) -> dict:
+    from .physics.scene import parse_override
+
+    return dict(parse_override(p) for p in pairs)
+
+
+def cmd_scenes(args: argparse.Namespace) -> int:
+    from .physics.scene import builtin_scenes, load_scene
+
+    for name in builtin_scenes():
+        scene = load_scene(name)
+        description = scene.raw.get("description", "")
+        print(f"{name:10s} {scene.spheres:3d} spheres, {scene.duration * 1e6:.0f} us  {description}")
+    return 0
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    from .analysis.summary import summarize
+    from .physics import load_scene, simulate
+
+    scene = load_scene(args.scene, _overrides(args.set))
+    started = time.perf_counter()
+    result = simulate(scene, progress=ProgressBar(f"simulating {scene.name}"), keep_partial_on_interrupt=True)
+    wall = time.perf_counter() - started
+    if result.interrupted:
+        print(f"interrupted at t = {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us; keeping the part computed")
+    if len(result.t) < 2:
+        return 130 if result.interrupted else 0
+    summary = summarize(result.t, result.v, result.horn_v, scene)
+    print(f"scene {scene.name}: {scene.steps} steps of {scene.dt:g} s ({scene.method}), "
+          f"effects: {', '.join(sorted(scene.effects)) or 'none'}; {wall:.2f} s wall")  # fmt: skip
+    for line in summary.lines():
+        print("  " + line)
+    if args.out:
+        result.save_npz(args.out)
+        print(f"wrote {args.out} (t, u, v, force, horn_u, horn_v in SI units)")
+    if args.plot:
+        from .viz.figures import waveform_and_spectrum
+
+        path = waveform_and_spectrum(
+            result.t, result.horn_v, result.output, args.plot, title=f"{scene.name}: velocities and output spectrum",
+            drive_frequency=scene.drive.frequency,
+        )  # fmt: skip
+        print(f"wrote {path}")
+    return 130 if result.interrupted else 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from . import bench
+
+    if args.what == "throughput":
+        bench.throughput(sizes=args.sizes, repeats=args.repeats)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="granchain", description="Digital twin of an ultrasonic granular-chain rig.")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("scenes", help="list the built-in scenes")
+    p.set_defaults(func=cmd_scenes)
+
+    p = sub.add_parser("simulate", help="integrate a scene and print a summary")
+    p.add_argument("scene", help="built-in scene name (see `granchain scenes`) or a YAML file")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a scene key")
+    p.add_argument("--out", metavar="FILE.npz", help="write t, u, v, force, horn_u, horn_v (SI units)")
+    p.add_argument("--plot", metavar="FILE.png", help="write a waveform and spectrum figure")
+    p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
+    p.add_argument("what", choices=["throughput"])
+    p.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000], help="chain lengths")
+    p.add_argument("--repeats", type=int, default=5, help="timed repeats (the minimum is reported)")
+    p.set_defaults(func=cmd_bench)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except SceneError as exc:
+        print(f"granchain: scene error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except SimulationError as exc:
+        print(f"granchain: simulation stopped: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("granchain: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,19 @@
+"""Errors a user can act on: they name the key, the value and what is allowed."""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+class SceneError(ValueError):
+    """A scene (or an override) holds a value the simulator cannot accept."""
+
+    def __init__(self, key: str, value: Any, allowed: str) -> None:
+        self.key = key
+        self.value = value
+        self.allowed = allowed
+        super().__init__(f"{key} = {value!r}: {allowed}")
+
+
+class SimulationError(RuntimeError):
+    """The integration could not go on (for example a non-finite state)."""

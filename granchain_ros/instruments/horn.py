@@ -1,0 +1,95 @@
+"""The ultrasonic horn: turns the function generator's burst into tip motion.
+
+Without the `horn_resonance` effect the tip follows the burst exactly. With it, the tip
+is a resonator of natural frequency f_r and quality factor Q driven by the burst,
+
+    x'' + (w_r / Q) x' + w_r^2 x = w_r^2 g s(t),   s(t) = sin(w t) on 0 <= t < T_b,
+
+starting at rest. The gain g is chosen so that the steady-state tip amplitude equals
+the burst amplitude, so `amplitude` keeps its meaning; the resonance elongates the
+burst (slow build-up, ringing after it ends) as the paper describes. The response is
+evaluated in closed form (no time stepping, so any block of times is exact).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .function_generator import ToneBurst
+
+if TYPE_CHECKING:
+    from ..physics.scene import Scene
+
+
+@dataclass(frozen=True)
+class Horn:
+    """Tip motion of the horn for a tone burst."""
+
+    burst: ToneBurst
+    q_factor: float = math.inf  # inf: no resonance, the tip follows the burst
+    resonance_frequency: float | None = None  # Hz; None: the burst frequency
+
+    @property
+    def resonant(self) -> bool:
+        return math.isfinite(self.q_factor)
+
+    def tip_motion(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tip displacement [m] and velocity [m/s] at times `t` [s]."""
+        t = np.asarray(t, dtype=float)
+        if not self.resonant:
+            return self.burst.displacement(t), self.burst.velocity(t)
+        return self._resonant_motion(t)
+
+    # -- resonator in closed form ------------------------------------------------------
+    def _constants(self) -> tuple[float, float, float, complex]:
+        w = self.burst.angular_frequency
+        wr = 2.0 * math.pi * (self.resonance_frequency or self.burst.frequency)
+        zeta = 1.0 / (2.0 * self.q_factor)
+        wd = wr * math.sqrt(1.0 - zeta * zeta)
+        denominator = complex(wr * wr - w * w, 2.0 * zeta * wr * w)
+        # Steady-state complex amplitude with the gain that makes |H| = amplitude.
+        h = self.burst.amplitude * abs(denominator) / denominator
+        return zeta * wr, wd, w, h
+
+    @staticmethod
+    def _free(tau: np.ndarray, x0: float, v0: float, decay: float, wd: float) -> tuple[np.ndarray, np.ndarray]:
+        """Damped free response from state (x0, v0) after time tau."""
+        envelope = np.exp(-decay * tau)
+        c, s = np.cos(wd * tau), np.sin(wd * tau)
+        b = (v0 + decay * x0) / wd
+        x = envelope * (x0 * c + b * s)
+        v = envelope * ((wd * b - decay * x0) * c - (wd * x0 + decay * b) * s)
+        return x, v
+
+    def _resonant_motion(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        decay, wd, w, h = self._constants()
+        tb = self.burst.duration
+        x = np.zeros_like(t)
+        v = np.zeros_like(t)
+        during = (t >= 0.0) & (t < tb)
+        if during.any():
+            td = t[during]
+            phasor = h * np.exp(1j * w * td)
+            # Particular (steady) part plus the transient that starts the tip at rest.
+            xh, vh = self._free(td, -h.imag, -w * h.real, decay, wd)
+            x[during] = phasor.imag + xh
+            v[during] = w * phasor.real + vh
+        after = t >= tb
+        if after.any():
+            end_phasor = h * complex(math.cos(w * tb), math.sin(w * tb))
+            xe, ve = self._free(np.array([tb]), -h.imag, -w * h.real, decay, wd)
+            x_end = end_phasor.imag + float(xe[0])
+            v_end = w * end_phasor.real + float(ve[0])
+            x[after], v[after] = self._free(t[after] - tb, x_end, v_end, decay, wd)
+        return x, v
+
+
+def horn_for_scene(scene: Scene) -> Horn:
+    """The horn a scene describes (resonant only when it lists `horn_resonance`)."""
+    if scene.has("horn_resonance"):
+        return Horn(scene.drive, scene.q_factor, scene.resonance_frequency)
+    return Horn(scene.drive)

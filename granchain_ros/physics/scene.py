@@ -1,0 +1,364 @@
+"""Scenes: the problem a simulation solves, read from YAML and checked key by key.
+
+A scene describes the rig (chain, horn, wall), the effects the simulation is asked to
+include, the integrator and the output sampling. Every number is in SI units. Every
+error names the dotted key, the offending value and what is allowed (`SceneError`).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+from ..errors import SceneError
+from ..instruments.function_generator import ToneBurst
+from .materials import MATERIALS, Material
+
+#: Effects a scene can call for, and the scene keys that belong to each.
+EFFECTS: dict[str, tuple[str, ...]] = {
+    "contact_damping": ("damping",),
+    "precompression": ("precompression",),
+    "horn_resonance": ("horn.q_factor", "horn.resonance_frequency"),
+}
+
+#: Values used when an effect is listed but its key is not given (the paper's numbers).
+EFFECT_DEFAULTS: dict[str, float] = {
+    "damping": 0.32,  # N s/m, Sec. III A
+    "precompression": 0.012,  # N, Sec. III B
+    "horn.q_factor": 40.0,  # 1
+}
+
+#: Integrators a scene can select with `solver.method`.
+METHODS: tuple[str, ...] = ("verlet",)
+
+_TOP_KEYS = (
+    "name",
+    "description",
+    "chain",
+    "horn",
+    "wall",
+    "precompression",
+    "damping",
+    "effects",
+    "solver",
+    "duration",
+    "output",
+)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A fully validated scene. Build it with `load_scene` or `scene_from_dict`."""
+
+    name: str
+    spheres: int
+    radius: float  # m
+    sphere_material: Material
+    horn_material: Material
+    wall_material: Material
+    drive: ToneBurst
+    effects: frozenset[str]
+    precompression: float  # N (0 without the precompression effect)
+    damping: float  # N s/m (0 without the contact_damping effect)
+    q_factor: float  # 1 (inf without horn_resonance)
+    resonance_frequency: float  # Hz
+    method: str
+    dt: float  # s
+    duration: float  # s
+    output_every: int
+    raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
+
+    @property
+    def steps(self) -> int:
+        """Number of integration steps that cover `duration`."""
+        return int(math.ceil(self.duration / self.dt - 1e-9))
+
+    @property
+    def output_rate(self) -> float:
+        """Sample rate of the decimated output [Hz]."""
+        return 1.0 / (self.dt * self.output_every)
+
+    def has(self, effect: str) -> bool:
+        """True when the scene calls for `effect`."""
+        return effect in self.effects
+
+    def to_yaml(self) -> str:
+        """The scene as YAML (the validated input with defaults filled in)."""
+        return yaml.safe_dump(dict(self.raw), sort_keys=False)
+
+
+# --------------------------------------------------------------------------- loading
+
+
+def builtin_scenes() -> list[str]:
+    """Names of the scenes shipped with granchain."""
+    folder = resources.files("granchain_ros") / "scenes"
+    return sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def _read_yaml(text: str, where: str) -> dict[str, Any]:
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        at = f" (line {mark.line + 1}, column {mark.column + 1})" if mark is not None else ""
+        raise SceneError(where, "<YAML>", f"is not valid YAML{at}: {getattr(exc, 'problem', exc)}") from None
+    if data is None:
+        raise SceneError(where, "<empty>", "the scene is empty; it needs at least chain, horn and wall")
+    if not isinstance(data, dict):
+        raise SceneError(where, data, "a scene must be a mapping of keys to values")
+    return data
+
+
+def load_scene(path_or_name: str | Path, overrides: Mapping[str, Any] | None = None) -> Scene:
+    """Load a built-in scene by name (`paper-6`) or a YAML file, apply dotted-key overrides, validate.
+
+    `overrides` maps dotted keys to values, for example ``{"chain.spheres": 7}``.
+    """
+    name = str(path_or_name)
+    if name in builtin_scenes():
+        text = (resources.files("granchain_ros") / "scenes" / f"{name}.yaml").read_text()
+        default_name = name
+    else:
+        path = Path(name)
+        if not path.is_file():
+            raise SceneError(
+                "scene", name, f"is neither a built-in scene ({', '.join(builtin_scenes())}) nor a readable file"
+            )
+        text = path.read_text()
+        default_name = path.stem
+    data = _read_yaml(text, "scene")
+    data.setdefault("name", default_name)
+    for key, value in (overrides or {}).items():
+        set_dotted(data, key, value)
+    return scene_from_dict(data)
+
+
+def set_dotted(data: dict[str, Any], key: str, value: Any) -> None:
+    """Set `data[a][b][c] = value` for key "a.b.c", creating mappings on the way."""
+    parts = key.split(".")
+    if not key or any(not p for p in parts):
+        raise SceneError(key, value, "an override key is a dotted scene key such as chain.spheres")
+    node = data
+    for i, part in enumerate(parts[:-1]):
+        child = node.get(part)
+        if child is None:
+            child = node[part] = {}
+        if not isinstance(child, dict):
+            raise SceneError(".".join(parts[: i + 1]), child, "is a value, not a section; cannot set keys inside it")
+        node = child
+    node[parts[-1]] = value
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """Parse a command-line `KEY=VALUE`; the value is read as YAML (numbers, lists, strings)."""
+    if "=" not in text:
+        raise SceneError("--set", text, "must look like KEY=VALUE, for example chain.spheres=7")
+    key, _, value = text.partition("=")
+    try:
+        parsed = yaml.safe_load(value) if value.strip() else None
+    except yaml.YAMLError:
+        parsed = value
+    return key.strip(), parsed
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def _section(data: Mapping[str, Any], key: str, allowed: tuple[str, ...], required: bool = True) -> dict[str, Any]:
+    value = data.get(key.rsplit(".", 1)[-1])
+    if value is None:
+        if required:
+            raise SceneError(key, None, f"is required: a mapping with keys {', '.join(allowed)}")
+        return {}
+    if not isinstance(value, dict):
+        raise SceneError(key, value, f"must be a mapping with keys {', '.join(allowed)}")
+    for sub in value:
+        if sub not in allowed:
+            raise SceneError(f"{key}.{sub}", value[sub], f"is not a known key; {key} takes {', '.join(allowed)}")
+    return value
+
+
+def _number(
+    value: Any,
+    key: str,
+    unit: str,
+    low: float,
+    high: float = math.inf,
+    low_open: bool = True,
+) -> float:
+    if isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            pass
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise SceneError(key, value, f"must be a number in {unit}")
+    x = float(value)
+    bracket = "(" if low_open else "["
+    upper = "inf)" if math.isinf(high) else f"{high:g}]"
+    allowed = f"must be a finite number in {bracket}{low:g}, {upper} {unit}".rstrip()
+    if not math.isfinite(x) or x > high or (x <= low if low_open else x < low):
+        raise SceneError(key, value, allowed)
+    return x
+
+
+def _integer(value: Any, key: str, low: int, high: int) -> int:
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise SceneError(key, value, f"must be a whole number from {low} to {high}")
+    if not low <= value <= high:
+        raise SceneError(key, value, f"must be a whole number from {low} to {high}")
+    return value
+
+
+def _material(section: Mapping[str, Any], key: str, need_density: bool) -> Material:
+    """A named material, optionally with some constants overridden, or fully explicit constants."""
+    name = section.get("material")
+    if name is not None:
+        if not isinstance(name, str) or name not in MATERIALS:
+            raise SceneError(f"{key}.material", name, f"must be one of {', '.join(sorted(MATERIALS))}")
+        base = MATERIALS[name]
+        density, modulus, ratio = base.density, base.youngs_modulus, base.poisson_ratio
+    else:
+        needed = ("density", "youngs_modulus", "poisson_ratio") if need_density else ("youngs_modulus", "poisson_ratio")
+        missing = [k for k in needed if section.get(k) is None]
+        if missing:
+            raise SceneError(
+                f"{key}.{missing[0]}",
+                None,
+                f"is required when {key}.material is not given (one of {', '.join(sorted(MATERIALS))})",
+            )
+        name, density, modulus, ratio = "custom", math.nan, math.nan, math.nan
+    if section.get("density") is not None:
+        density = _number(section["density"], f"{key}.density", "kg/m^3", 0.0, 1.0e5)
+    if section.get("youngs_modulus") is not None:
+        modulus = _number(section["youngs_modulus"], f"{key}.youngs_modulus", "Pa", 0.0, 1.0e13)
+    if section.get("poisson_ratio") is not None:
+        ratio = _number(section["poisson_ratio"], f"{key}.poisson_ratio", "", -1.0, 0.5)
+        if ratio >= 0.5:
+            raise SceneError(f"{key}.poisson_ratio", section["poisson_ratio"], "must lie in (-1, 0.5)")
+    return Material(name, density, modulus, ratio)
+
+
+def scene_from_dict(data: Mapping[str, Any]) -> Scene:
+    """Validate a scene mapping (as read from YAML) and return the `Scene`."""
+    if not isinstance(data, Mapping):
+        raise SceneError("scene", data, "a scene must be a mapping of keys to values")
+    data = copy.deepcopy(dict(data))
+    for key in data:
+        if key not in _TOP_KEYS:
+            raise SceneError(str(key), data[key], f"is not a known scene key; known keys: {', '.join(_TOP_KEYS)}")
+
+    name = data.get("name", "scene")
+    if not isinstance(name, str) or not name.strip():
+        raise SceneError("name", name, "must be a non-empty string")
+
+    # Effects first: they decide which other keys may be given.
+    effects_raw = data.get("effects", [])
+    if effects_raw is None:
+        effects_raw = []
+    if not isinstance(effects_raw, list):
+        raise SceneError("effects", effects_raw, f"must be a list drawn from {', '.join(EFFECTS)}")
+    for effect in effects_raw:
+        if not isinstance(effect, str) or effect not in EFFECTS:
+            raise SceneError("effects", effect, f"is not a known effect; known effects: {', '.join(EFFECTS)}")
+    if len(set(effects_raw)) != len(effects_raw):
+        raise SceneError("effects", effects_raw, "lists an effect twice")
+    effects = frozenset(effects_raw)
+
+    chain = _section(data, "chain", ("spheres", "radius", "material", "density", "youngs_modulus", "poisson_ratio"))
+    horn = _section(
+        data, "horn", ("material", "youngs_modulus", "poisson_ratio", "drive", "q_factor", "resonance_frequency")
+    )
+    wall = _section(data, "wall", ("material", "youngs_modulus", "poisson_ratio"))
+    drive = _section(horn, "horn.drive", ("frequency", "cycles", "amplitude"))
+    solver = _section(data, "solver", ("method", "dt"), required=False)
+    output = _section(data, "output", ("every",), required=False)
+
+    # A value for an effect the scene does not list is an error, never silently ignored.
+    given = {
+        "damping": data.get("damping"),
+        "precompression": data.get("precompression"),
+        "horn.q_factor": horn.get("q_factor"),
+        "horn.resonance_frequency": horn.get("resonance_frequency"),
+    }
+    for effect, keys in EFFECTS.items():
+        for key in keys:
+            if given[key] is not None and effect not in effects:
+                raise SceneError(key, given[key], f"belongs to the effect {effect}; add {effect} to effects to use it")
+
+    spheres = _integer(chain.get("spheres"), "chain.spheres", 1, 100_000)
+    radius = _number(chain.get("radius"), "chain.radius", "m", 0.0, 1.0)
+    sphere_material = _material(chain, "chain", need_density=True)
+    horn_material = _material(horn, "horn", need_density=False)
+    wall_material = _material(wall, "wall", need_density=False)
+
+    frequency = _number(drive.get("frequency"), "horn.drive.frequency", "Hz", 0.0, 1.0e9)
+    cycles = _integer(drive.get("cycles"), "horn.drive.cycles", 1, 10_000_000)
+    amplitude = _number(drive.get("amplitude"), "horn.drive.amplitude", "m", 0.0, radius, low_open=False)
+
+    def effect_value(key: str, effect: str, unit: str, low: float, high: float, low_open: bool) -> float:
+        if effect not in effects:
+            return 0.0
+        value = given[key] if given[key] is not None else EFFECT_DEFAULTS[key]
+        return _number(value, key, unit, low, high, low_open=low_open)
+
+    damping = effect_value("damping", "contact_damping", "N s/m", 0.0, 1.0e6, low_open=False)
+    precompression = effect_value("precompression", "precompression", "N", 0.0, 1.0e6, low_open=True)
+    if "horn_resonance" in effects:
+        q_factor = effect_value("horn.q_factor", "horn_resonance", "", 0.5, 1.0e9, low_open=True)
+        resonance = given["horn.resonance_frequency"]
+        resonance_frequency = (
+            frequency if resonance is None else _number(resonance, "horn.resonance_frequency", "Hz", 0.0, 1.0e9)
+        )
+    else:
+        q_factor, resonance_frequency = math.inf, frequency
+
+    method = solver.get("method", "verlet")
+    if method not in METHODS:
+        raise SceneError("solver.method", method, f"must be one of {', '.join(METHODS)}")
+    dt = _number(solver.get("dt", 1.0e-9), "solver.dt", "s", 0.0, 1.0e-3)
+    duration = _number(data.get("duration"), "duration", "s", 0.0, 10.0)
+    if duration < dt:
+        raise SceneError("duration", data.get("duration"), f"must be at least one step (solver.dt = {dt:g} s)")
+    every = _integer(output.get("every", 1), "output.every", 1, 10_000_000)
+
+    # Record what was validated, with defaults filled in, so a saved scene reproduces the run.
+    raw = copy.deepcopy(data)
+    raw["effects"] = list(effects_raw)
+    raw.setdefault("solver", {}).update({"method": method, "dt": dt})
+    raw.setdefault("output", {})["every"] = every
+    if "contact_damping" in effects:
+        raw["damping"] = damping
+    if "precompression" in effects:
+        raw["precompression"] = precompression
+    if "horn_resonance" in effects:
+        raw["horn"]["q_factor"] = q_factor
+
+    return Scene(
+        name=name,
+        spheres=spheres,
+        radius=radius,
+        sphere_material=sphere_material,
+        horn_material=horn_material,
+        wall_material=wall_material,
+        drive=ToneBurst(frequency, cycles, amplitude),
+        effects=effects,
+        precompression=precompression,
+        damping=damping,
+        q_factor=q_factor,
+        resonance_frequency=resonance_frequency,
+        method=method,
+        dt=dt,
+        duration=duration,
+        output_every=every,
+        raw=raw,
+    )

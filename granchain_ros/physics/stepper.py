@@ -1,0 +1,129 @@
+"""The chain stepper: state of the chain advanced block by block (used by `simulate` and the chain node)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import SimulationError
+from .contact import ChainConstants, chain_constants
+from .kernels import contact_forces, verlet_kernel
+from .scene import Scene
+
+
+@dataclass
+class Block:
+    """Decimated output of a stretch of steps. Arrays are in SI units."""
+
+    t: np.ndarray  # s, (T,)
+    u: np.ndarray  # m, (T, N) sphere displacements from the (precompressed) rest position
+    v: np.ndarray  # m/s, (T, N)
+    force: np.ndarray  # N, (T, N+1) contact forces, horn contact first, wall contact last
+    horn_u: np.ndarray  # m, (T,) tip displacement
+    horn_v: np.ndarray  # m/s, (T,) tip velocity
+    first_step: int  # integration step of the first sample
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    @staticmethod
+    def concatenate(blocks: list[Block], spheres: int) -> Block:
+        if not blocks:
+            empty = np.zeros((0, spheres))
+            return Block(np.zeros(0), empty, empty.copy(), np.zeros((0, spheres + 1)), np.zeros(0), np.zeros(0), 0)
+        return Block(
+            t=np.concatenate([b.t for b in blocks]),
+            u=np.concatenate([b.u for b in blocks]),
+            v=np.concatenate([b.v for b in blocks]),
+            force=np.concatenate([b.force for b in blocks]),
+            horn_u=np.concatenate([b.horn_u for b in blocks]),
+            horn_v=np.concatenate([b.horn_v for b in blocks]),
+            first_step=blocks[0].first_step,
+        )
+
+
+class ChainStepper:
+    """Integrates the chain with velocity Verlet, fed with the horn tip motion step by step.
+
+    `start(u0, v0)` takes the tip motion at step 0 and returns the first output sample;
+    `advance(horn_u, horn_v)` takes the tip motion at the next len(horn_u) steps and
+    returns the decimated output of those steps. Memory does not grow with run length.
+    """
+
+    def __init__(
+        self,
+        scene: Scene,
+        initial_displacement: np.ndarray | None = None,
+        initial_velocity: np.ndarray | None = None,
+    ) -> None:
+        self.scene = scene
+        self.constants: ChainConstants = chain_constants(scene)
+        n = scene.spheres
+        self.u = np.zeros(n) if initial_displacement is None else np.array(initial_displacement, dtype=float)
+        self.v = np.zeros(n) if initial_velocity is None else np.array(initial_velocity, dtype=float)
+        if self.u.shape != (n,) or self.v.shape != (n,):
+            raise ValueError(f"initial displacement and velocity must have {n} entries")
+        self.a = np.zeros(n)
+        self.force = np.zeros(n + 1)
+        self.step = 0
+        self.started = False
+        self._flags = (scene.has("contact_damping"), scene.has("precompression"))
+        self._advance = verlet_kernel(*self._flags)
+        c = self.constants
+        self._args = (c.stiffness, c.static_overlap, c.damping, 1.0 / c.mass, scene.dt)
+
+    @property
+    def time(self) -> float:
+        """Simulated time of the current state [s]."""
+        return self.step * self.scene.dt
+
+    def start(self, horn_u: float, horn_v: float) -> Block:
+        """Set the accelerations for the tip motion at t = 0; return the t = 0 sample."""
+        k, d0, lam, inv_m, _dt = self._args
+        contact_forces(*self._flags, self.u, self.v, self.a, float(horn_u), float(horn_v), k, d0, lam, 0.0, self.force)
+        self.a[:] = (self.force[:-1] - self.force[1:]) * inv_m
+        self.started = True
+        return Block(
+            t=np.zeros(1),
+            u=self.u[None, :].copy(),
+            v=self.v[None, :].copy(),
+            force=self.force[None, :].copy(),
+            horn_u=np.array([float(horn_u)]),
+            horn_v=np.array([float(horn_v)]),
+            first_step=0,
+        )
+
+    def advance(self, horn_u: np.ndarray, horn_v: np.ndarray) -> Block:
+        """Take len(horn_u) steps; horn_u/horn_v are the tip motion at steps step+1 .. step+len."""
+        if not self.started:
+            raise RuntimeError("call start() with the tip motion at t = 0 first")
+        horn_u = np.ascontiguousarray(horn_u, dtype=float)
+        horn_v = np.ascontiguousarray(horn_v, dtype=float)
+        steps = len(horn_u)
+        every = self.scene.output_every
+        first = self.step + 1
+        # Steps in (step, step+steps] that are multiples of `every`.
+        count = (self.step + steps) // every - self.step // every
+        n = self.scene.spheres
+        out_u = np.empty((count, n))
+        out_v = np.empty((count, n))
+        out_f = np.empty((count, n + 1))
+        out_hu = np.empty(count)
+        out_hv = np.empty(count)
+        k, d0, lam, inv_m, dt = self._args
+        written = self._advance(
+            self.u, self.v, self.a, self.force, horn_u, horn_v, k, d0, lam, inv_m, dt,
+            self.step, every, out_u, out_v, out_f, out_hu, out_hv,
+        )  # fmt: skip
+        assert written == count
+        self.step += steps
+        if not (np.isfinite(self.u).all() and np.isfinite(self.v).all()):
+            bad = int(np.flatnonzero(~(np.isfinite(self.u) & np.isfinite(self.v)))[0])
+            raise SimulationError(
+                f"the state became non-finite between steps {first} and {self.step} "
+                f"(t <= {self.time:.6g} s), first at sphere {bad + 1}"
+            )
+        first_recorded = (self.step - steps) // every * every + every
+        t = (first_recorded + every * np.arange(count)) * self.scene.dt
+        return Block(t, out_u, out_v, out_f, out_hu, out_hv, first_recorded)

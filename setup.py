@@ -1,0 +1,26 @@
+from setuptools import find_packages, setup
+
+package_name = "granchain_ros"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(include=[package_name, f"{package_name}.*"]),
+    package_data={package_name: ["scenes/*.yaml"]},
+    data_files=[
+        ("share/ament_index/resource_index/packages", [f"resource/{package_name}"]),
+        (f"share/{package_name}", ["package.xml"]),
+    ],
+    install_requires=["numpy", "scipy", "numba", "PyYAML"],
+    python_requires=">=3.11",
+    zip_safe=True,
+    maintainer="granchain developers",
+    maintainer_email="granchain@example.org",
+    description="Digital twin of an ultrasonic granular-chain rig (ROS 2 node suite).",
+    license="Apache-2.0",
+    entry_points={
+        "console_scripts": [
+            "granchain = granchain_ros.cli:main",
+        ],
+    },
+)
