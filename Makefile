@@ -23,7 +23,7 @@ $(VENV)/.deps: requirements.txt | $(BIN)/python
 
 # The interface package granchain_msgs, built with plain CMake into the venv's ROS prefix.
 $(VENV)/.msgs: $(VENV)/.deps msg_defs/CMakeLists.txt msg_defs/package.xml $(wildcard msg_defs/msg/*.msg msg_defs/srv/*.srv)
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) && mkdir -p build
 	AMENT_PREFIX_PATH=$(abspath $(VENV)) PATH=$(abspath $(BIN)):$$PATH cmake -S msg_defs -B $(BUILD) \
 		-DCMAKE_PREFIX_PATH=$(abspath $(VENV)) -DCMAKE_INSTALL_PREFIX=$(abspath $(VENV)) \
 		-DPython3_EXECUTABLE=$(abspath $(BIN))/python -DBUILD_TESTING=OFF >$(BUILD).log 2>&1 \
