@@ -21,6 +21,11 @@ setup(
     entry_points={
         "console_scripts": [
             "granchain = granchain_ros.cli:main",
+            "granchain-function-generator = granchain_ros.nodes.function_generator:main",
+            "granchain-horn = granchain_ros.nodes.horn:main",
+            "granchain-chain = granchain_ros.nodes.chain:main",
+            "granchain-vibrometer = granchain_ros.nodes.vibrometer:main",
+            "granchain-spectrum = granchain_ros.nodes.spectrum:main",
         ],
     },
 )

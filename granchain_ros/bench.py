@@ -55,7 +55,7 @@ def _best(fn: Callable[[], None], repeats: int) -> float:
 def _throughput_row(n: int, repeats: int, sphere_steps: float) -> dict:
     scene = load_scene("paper-6", {"chain.spheres": n, "output.every": 10_000_000})
     steps = max(1000, int(sphere_steps / n))
-    hu, hv = horn_steps(horn_for_scene(scene), scene.dt, 1, steps)
+    hu, hv = horn_steps(horn_for_scene(scene).tip_motion, scene.dt, 1, steps)
     c = chain_constants(scene)
 
     def run_kernel() -> None:
@@ -65,8 +65,19 @@ def _throughput_row(n: int, repeats: int, sphere_steps: float) -> dict:
 
     def run_reference() -> None:
         z = np.zeros(n)
-        reference_loop(z.copy(), z.copy(), z.copy(), np.zeros(n + 1), hu, hv, c.stiffness, c.static_overlap,
-                       c.damping, 1.0 / c.mass, scene.dt)  # fmt: skip
+        reference_loop(
+            z.copy(),
+            z.copy(),
+            z.copy(),
+            np.zeros(n + 1),
+            hu,
+            hv,
+            c.stiffness,
+            c.static_overlap,
+            c.damping,
+            1.0 / c.mass,
+            scene.dt,
+        )
 
     kernel_s = _best(run_kernel, repeats)
     reference_s = _best(run_reference, repeats)

@@ -11,6 +11,8 @@ from collections.abc import Sequence
 # DDS traffic stays on this machine unless the user has said otherwise.
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
+import numpy as np  # noqa: E402
+
 from .errors import SceneError, SimulationError  # noqa: E402
 
 EXIT_BAD_INPUT = 2
@@ -79,8 +81,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if len(result.t) < 2:
         return 130 if result.interrupted else 0
     summary = summarize(result.t, result.v, result.horn_v, scene)
-    print(f"scene {scene.name}: {scene.steps} steps of {scene.dt:g} s ({scene.method}), "
-          f"effects: {', '.join(sorted(scene.effects)) or 'none'}; {wall:.2f} s wall")  # fmt: skip
+    print(
+        f"scene {scene.name}: {scene.steps} steps of {scene.dt:g} s ({scene.method}), "
+        f"effects: {', '.join(sorted(scene.effects)) or 'none'}; {wall:.2f} s wall"
+    )
     for line in summary.lines():
         print("  " + line)
     if args.out:
@@ -90,11 +94,51 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         from .viz.figures import waveform_and_spectrum
 
         path = waveform_and_spectrum(
-            result.t, result.horn_v, result.output, args.plot, title=f"{scene.name}: velocities and output spectrum",
+            result.t,
+            result.horn_v,
+            result.output,
+            args.plot,
+            title=f"{scene.name}: velocities and output spectrum",
             drive_frequency=scene.drive.frequency,
-        )  # fmt: skip
+        )
         print(f"wrote {path}")
     return 130 if result.interrupted else 0
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from .analysis.spectrum import locking_order
+    from .nodes.graph import run_graph
+    from .physics import load_scene
+
+    overrides = _overrides(args.set)
+    if args.duration is not None:
+        overrides["duration"] = args.duration
+    scene = load_scene(args.scene, overrides)
+    result = run_graph(scene, progress=ProgressBar(f"running {scene.name}"))
+    print(
+        f"scene {scene.name}: node graph ran {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us of simulated time "
+        f"in {result.wall_time:.2f} s wall{' (interrupted)' if result.interrupted else ''}"
+    )
+    if len(result.t):
+        print(f"  peak velocity, input (horn tip)   {np.max(np.abs(result.input)):.4f} m/s")
+        print(f"  peak velocity, output (sphere {scene.spheres}) {np.max(result.output):.4f} m/s")
+    s = result.spectrum
+    if s is not None:
+        k = locking_order(s.lowest_line, scene.drive.frequency)
+        print(
+            f"  lowest spectral line             {s.lowest_line / 1e3:.2f} kHz "
+            f"({f'f/{k}' if k else 'not locked to f/k'})"
+        )
+        print(f"  impulse-train period             {s.impulse_period * 1e6:.2f} us")
+    print(f"  sequence gaps                    {', '.join(f'{c} {g}' for c, g in result.gaps.items())}")
+    for name, message in result.errors.items():
+        print(f"  error from {name}: {message}")
+    if args.out and len(result.t):
+        result.save_npz(args.out)
+        print(f"wrote {args.out} (t, input, output in SI units)")
+    if result.interrupted:
+        return 130
+    return 1 if result.errors else 0
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -118,6 +162,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="FILE.npz", help="write t, u, v, force, horn_u, horn_v (SI units)")
     p.add_argument("--plot", metavar="FILE.png", help="write a waveform and spectrum figure")
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("run", help="run the whole rig as a ROS 2 node graph")
+    p.add_argument("scene", help="built-in scene name or a YAML file")
+    p.add_argument("--duration", type=float, metavar="T", help="simulated time [s] (overrides the scene's)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a scene key")
+    p.add_argument("--out", metavar="FILE.npz", help="write the vibrometer channels t, input, output (SI units)")
+    p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
     p.add_argument("what", choices=["throughput"])

@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.21)
 project(granchain_msgs)
 
 find_package(ament_cmake REQUIRED)
@@ -12,10 +12,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
 # /opt/python/cp311-cp311/include/python3.11 (and its numpy include directory)
 # as include directories, which do not exist here and make configure fail.
 # Point those entries at this interpreter's directories instead.
+# Run after rosidl_generate_interfaces: it finds further packages (service_msgs, ...) itself.
 function(granchain_fix_wheel_python_includes)
-  foreach(dep ${ARGN})
-    set(tgt "${dep}::${dep}__rosidl_generator_py")
-    if(TARGET ${tgt})
+  get_directory_property(imported IMPORTED_TARGETS)
+  foreach(tgt ${imported})
+    if(tgt MATCHES "__rosidl_generator_py$")
       get_target_property(dirs ${tgt} INTERFACE_INCLUDE_DIRECTORIES)
       if(dirs)
         set(fixed "")
@@ -33,12 +34,17 @@ function(granchain_fix_wheel_python_includes)
     endif()
   endforeach()
 endfunction()
-granchain_fix_wheel_python_includes(std_msgs builtin_interfaces service_msgs type_description_interfaces)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/WaveformBlock.msg"
+  "msg/ToneBurst.msg"
+  "msg/TipMotion.msg"
+  "msg/ChainState.msg"
+  "msg/Spectrum.msg"
+  "srv/FireBurst.srv"
   DEPENDENCIES std_msgs builtin_interfaces
 )
+granchain_fix_wheel_python_includes()
 
 ament_export_dependencies(rosidl_default_runtime)
 ament_package()

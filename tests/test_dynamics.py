@@ -33,9 +33,14 @@ def test_energy_is_conserved_after_the_drive_with_second_order_error():
     for dt in dts:
         scene = load_scene(
             "paper-6",
-            {**UNDAMPED, "horn.drive.amplitude": 0.5e-6, "solver.dt": dt, "output.every": round(8e-9 / dt),
-             "duration": 400e-6},
-        )  # fmt: skip
+            {
+                **UNDAMPED,
+                "horn.drive.amplitude": 0.5e-6,
+                "solver.dt": dt,
+                "output.every": round(8e-9 / dt),
+                "duration": 400e-6,
+            },
+        )
         r = simulate(scene)
         energy = mechanical_energy(r.u, r.v, r.horn_u, chain_constants(scene))
         after = energy[r.t > scene.drive.duration + 1e-6]
@@ -58,9 +63,17 @@ def test_soliton_speed_and_width_follow_nesterenko():
     n = 150
     scene = load_scene(
         "paper-6",
-        {"chain.spheres": n, "effects": [], "damping": None, "precompression": None, "horn.q_factor": None,
-         "horn.drive.amplitude": 0.0, "duration": 200e-6, "output.every": 5},
-    )  # fmt: skip
+        {
+            "chain.spheres": n,
+            "effects": [],
+            "damping": None,
+            "precompression": None,
+            "horn.q_factor": None,
+            "horn.drive.amplitude": 0.0,
+            "duration": 200e-6,
+            "output.every": 5,
+        },
+    )
     push = np.zeros(n)
     push[0] = 0.5
     b = Block.concatenate(list(iter_blocks(scene, stepper=ChainStepper(scene, initial_velocity=push))), n)

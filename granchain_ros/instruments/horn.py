@@ -93,3 +93,35 @@ def horn_for_scene(scene: Scene) -> Horn:
     if scene.has("horn_resonance"):
         return Horn(scene.drive, scene.q_factor, scene.resonance_frequency)
     return Horn(scene.drive)
+
+
+class HornDrive:
+    """Tip motion for a schedule of bursts: the horn is linear, so responses to bursts add up.
+
+    Bursts are keyed by trigger time [s]; a burst added for a trigger time the stream has
+    already passed is the caller's business (the horn node reports it as late).
+    """
+
+    def __init__(self, q_factor: float = math.inf, resonance_frequency: float | None = None) -> None:
+        self.q_factor = q_factor
+        self.resonance_frequency = resonance_frequency
+        self.bursts: list[tuple[float, Horn]] = []
+
+    def add(self, trigger_time: float, burst: ToneBurst, repetition_period: float = 0.0, count: int = 1) -> None:
+        """Schedule `count` bursts, the first at `trigger_time`, then every `repetition_period` seconds."""
+        horn = Horn(burst, self.q_factor, self.resonance_frequency)
+        for k in range(count):
+            self.bursts.append((trigger_time + k * repetition_period, horn))
+
+    def tip_motion(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tip displacement [m] and velocity [m/s] at times `t` [s]."""
+        t = np.asarray(t, dtype=float)
+        x = np.zeros_like(t)
+        v = np.zeros_like(t)
+        for start, horn in self.bursts:
+            if t.size and t[-1] < start:
+                continue
+            dx, dv = horn.tip_motion(t - start)
+            x += dx
+            v += dv
+        return x, v

@@ -18,6 +18,8 @@ import yaml
 
 from ..errors import SceneError
 from ..instruments.function_generator import ToneBurst
+from ..validation import number as _number
+from ..validation import whole_number as _integer
 from .materials import MATERIALS, Material
 
 #: Effects a scene can call for, and the scene keys that belong to each.
@@ -25,6 +27,11 @@ EFFECTS: dict[str, tuple[str, ...]] = {
     "contact_damping": ("damping",),
     "precompression": ("precompression",),
     "horn_resonance": ("horn.q_factor", "horn.resonance_frequency"),
+    # Instrument effects of the virtual laser vibrometer (they never touch the chain kernel).
+    "vibrometer_sampling": ("vibrometer.sample_rate",),
+    "vibrometer_bandwidth": ("vibrometer.bandwidth",),
+    "vibrometer_noise": ("vibrometer.noise_floor", "vibrometer.seed"),
+    "vibrometer_quantisation": ("vibrometer.range", "vibrometer.bits"),
 }
 
 #: Values used when an effect is listed but its key is not given (the paper's numbers).
@@ -32,6 +39,12 @@ EFFECT_DEFAULTS: dict[str, float] = {
     "damping": 0.32,  # N s/m, Sec. III A
     "precompression": 0.012,  # N, Sec. III B
     "horn.q_factor": 40.0,  # 1
+    "vibrometer.sample_rate": 10.0e6,  # Hz, a digitiser behind the vibrometer's analogue output
+    "vibrometer.bandwidth": 1.5e6,  # Hz, analogue low-pass of the velocity decoder
+    "vibrometer.noise_floor": 1.0e-4,  # m/s rms over the bandwidth
+    "vibrometer.seed": 0,
+    "vibrometer.range": 2.0,  # m/s full scale (+/-)
+    "vibrometer.bits": 12,
 }
 
 #: Integrators a scene can select with `solver.method`.
@@ -49,7 +62,20 @@ _TOP_KEYS = (
     "solver",
     "duration",
     "output",
+    "vibrometer",
 )
+
+
+@dataclass(frozen=True)
+class VibrometerSettings:
+    """The virtual vibrometer's instrument effects; a None field is an effect the scene does not call for."""
+
+    sample_rate: float | None = None  # Hz; None: the chain's output rate
+    bandwidth: float | None = None  # Hz, 2nd-order Butterworth low-pass
+    noise_floor: float | None = None  # m/s rms, white over the sample band
+    seed: int = 0
+    range: float | None = None  # m/s, full scale +/- range
+    bits: int | None = None
 
 
 @dataclass(frozen=True)
@@ -72,6 +98,7 @@ class Scene:
     dt: float  # s
     duration: float  # s
     output_every: int
+    vibrometer: VibrometerSettings = field(default_factory=lambda: VibrometerSettings())
     raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
 
     @property
@@ -185,40 +212,6 @@ def _section(data: Mapping[str, Any], key: str, allowed: tuple[str, ...], requir
     return value
 
 
-def _number(
-    value: Any,
-    key: str,
-    unit: str,
-    low: float,
-    high: float = math.inf,
-    low_open: bool = True,
-) -> float:
-    if isinstance(value, str):
-        try:
-            value = float(value)
-        except ValueError:
-            pass
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise SceneError(key, value, f"must be a number in {unit}")
-    x = float(value)
-    bracket = "(" if low_open else "["
-    upper = "inf)" if math.isinf(high) else f"{high:g}]"
-    allowed = f"must be a finite number in {bracket}{low:g}, {upper} {unit}".rstrip()
-    if not math.isfinite(x) or x > high or (x <= low if low_open else x < low):
-        raise SceneError(key, value, allowed)
-    return x
-
-
-def _integer(value: Any, key: str, low: int, high: int) -> int:
-    if isinstance(value, float) and value.is_integer():
-        value = int(value)
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise SceneError(key, value, f"must be a whole number from {low} to {high}")
-    if not low <= value <= high:
-        raise SceneError(key, value, f"must be a whole number from {low} to {high}")
-    return value
-
-
 def _material(section: Mapping[str, Any], key: str, need_density: bool) -> Material:
     """A named material, optionally with some constants overridden, or fully explicit constants."""
     name = section.get("material")
@@ -246,6 +239,37 @@ def _material(section: Mapping[str, Any], key: str, need_density: bool) -> Mater
         if ratio >= 0.5:
             raise SceneError(f"{key}.poisson_ratio", section["poisson_ratio"], "must lie in (-1, 0.5)")
     return Material(name, density, modulus, ratio)
+
+
+def _vibrometer(effects: frozenset[str], given: Mapping[str, Any], chain_rate: float) -> VibrometerSettings:
+    def value(key: str) -> Any:
+        return given.get(key) if given.get(key) is not None else EFFECT_DEFAULTS[key]
+
+    settings: dict[str, Any] = {}
+    if "vibrometer_sampling" in effects:
+        rate = _number(value("vibrometer.sample_rate"), "vibrometer.sample_rate", "Hz", 0.0, chain_rate)
+        ratio = chain_rate / rate
+        if abs(ratio - round(ratio)) > 1e-9 * ratio:
+            raise SceneError(
+                "vibrometer.sample_rate",
+                given.get("vibrometer.sample_rate", rate),
+                f"must divide the chain's output rate {chain_rate:g} Hz (1 / (solver.dt * output.every)) "
+                "by a whole number",
+            )
+        settings["sample_rate"] = chain_rate / round(ratio)
+    if "vibrometer_bandwidth" in effects:
+        settings["bandwidth"] = _number(
+            value("vibrometer.bandwidth"), "vibrometer.bandwidth", "Hz", 0.0, chain_rate / 2
+        )
+    if "vibrometer_noise" in effects:
+        settings["noise_floor"] = _number(
+            value("vibrometer.noise_floor"), "vibrometer.noise_floor", "m/s", 0.0, 1.0e3, low_open=False
+        )
+        settings["seed"] = _integer(value("vibrometer.seed"), "vibrometer.seed", 0, 2**63 - 1)
+    if "vibrometer_quantisation" in effects:
+        settings["range"] = _number(value("vibrometer.range"), "vibrometer.range", "m/s", 0.0, 1.0e4)
+        settings["bits"] = _integer(value("vibrometer.bits"), "vibrometer.bits", 1, 32)
+    return VibrometerSettings(**settings)
 
 
 def scene_from_dict(data: Mapping[str, Any]) -> Scene:
@@ -282,6 +306,9 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
     drive = _section(horn, "horn.drive", ("frequency", "cycles", "amplitude"))
     solver = _section(data, "solver", ("method", "dt"), required=False)
     output = _section(data, "output", ("every",), required=False)
+    vibrometer = _section(
+        data, "vibrometer", ("sample_rate", "bandwidth", "noise_floor", "seed", "range", "bits"), required=False
+    )
 
     # A value for an effect the scene does not list is an error, never silently ignored.
     given = {
@@ -289,10 +316,11 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         "precompression": data.get("precompression"),
         "horn.q_factor": horn.get("q_factor"),
         "horn.resonance_frequency": horn.get("resonance_frequency"),
+        **{f"vibrometer.{k}": v for k, v in vibrometer.items()},
     }
     for effect, keys in EFFECTS.items():
         for key in keys:
-            if given[key] is not None and effect not in effects:
+            if given.get(key) is not None and effect not in effects:
                 raise SceneError(key, given[key], f"belongs to the effect {effect}; add {effect} to effects to use it")
 
     spheres = _integer(chain.get("spheres"), "chain.spheres", 1, 100_000)
@@ -330,6 +358,7 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
     if duration < dt:
         raise SceneError("duration", data.get("duration"), f"must be at least one step (solver.dt = {dt:g} s)")
     every = _integer(output.get("every", 1), "output.every", 1, 10_000_000)
+    vibrometer_settings = _vibrometer(effects, given, 1.0 / (dt * every))
 
     # Record what was validated, with defaults filled in, so a saved scene reproduces the run.
     raw = copy.deepcopy(data)
@@ -342,6 +371,10 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         raw["precompression"] = precompression
     if "horn_resonance" in effects:
         raw["horn"]["q_factor"] = q_factor
+    for effect, keys in EFFECTS.items():
+        if effect.startswith("vibrometer_") and effect in effects:
+            for key in keys:
+                raw.setdefault("vibrometer", {})[key.split(".", 1)[1]] = getattr(vibrometer_settings, key.split(".")[1])
 
     return Scene(
         name=name,
@@ -360,5 +393,6 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         dt=dt,
         duration=duration,
         output_every=every,
+        vibrometer=vibrometer_settings,
         raw=raw,
     )

@@ -8,7 +8,7 @@ from typing import Callable, Iterator
 
 import numpy as np
 
-from ..instruments.horn import Horn, horn_for_scene
+from ..instruments.horn import horn_for_scene
 from .scene import Scene
 from .stepper import Block, ChainStepper
 
@@ -38,29 +38,69 @@ class SimulationResult:
     def save_npz(self, path: str | Path) -> None:
         """Write t, u, v, force, horn_u, horn_v (SI units) and the scene YAML to an .npz file."""
         np.savez(
-            path, t=self.t, u=self.u, v=self.v, force=self.force, horn_u=self.horn_u, horn_v=self.horn_v,
+            path,
+            t=self.t,
+            u=self.u,
+            v=self.v,
+            force=self.force,
+            horn_u=self.horn_u,
+            horn_v=self.horn_v,
             scene=np.array(self.scene.to_yaml()),
-        )  # fmt: skip
+        )
 
 
-def horn_steps(horn: Horn, dt: float, first: int, count: int) -> tuple[np.ndarray, np.ndarray]:
+TipMotion = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+
+def horn_steps(tip_motion: TipMotion, dt: float, first: int, count: int) -> tuple[np.ndarray, np.ndarray]:
     """Tip displacement and velocity at integration steps first .. first+count-1."""
-    return horn.tip_motion(dt * np.arange(first, first + count, dtype=np.float64))
+    return tip_motion(dt * np.arange(first, first + count, dtype=np.float64))
+
+
+def tip_motion_block(
+    tip_motion: TipMotion, dt: float, index: int, block_steps: int = BLOCK_STEPS
+) -> tuple[int, np.ndarray, np.ndarray]:
+    """Block `index` of the tip-motion stream: (first step, displacement, velocity).
+
+    Block 0 holds steps 0 .. B (the t = 0 sample the stepper starts from, then B steps),
+    block k > 0 holds steps kB+1 .. (k+1)B. `simulate` and the horn node both cut the
+    stream this way, so the chain sees bit-identical tip samples on either path.
+    """
+    if index == 0:
+        u0, v0 = horn_steps(tip_motion, dt, 0, 1)
+        u, v = horn_steps(tip_motion, dt, 1, block_steps)
+        return 0, np.concatenate([u0, u]), np.concatenate([v0, v])
+    first = index * block_steps + 1
+    u, v = horn_steps(tip_motion, dt, first, block_steps)
+    return first, u, v
+
+
+def feed_tip_block(stepper: ChainStepper, first_step: int, u: np.ndarray, v: np.ndarray) -> Block | None:
+    """Advance `stepper` with one tip-motion block, up to the scene's duration; None when nothing was left to do."""
+    total = stepper.scene.steps
+    pieces = []
+    if first_step == 0:
+        pieces.append(stepper.start(u[0], v[0]))
+        u, v, first_step = u[1:], v[1:], 1
+    if first_step != stepper.step + 1:
+        raise ValueError(f"tip motion starts at step {first_step}, the chain is at step {stepper.step}")
+    count = max(0, min(len(u), total - stepper.step))
+    if count:
+        pieces.append(stepper.advance(u[:count], v[:count]))
+    return Block.concatenate(pieces, stepper.scene.spheres) if pieces else None
 
 
 def iter_blocks(scene: Scene, block_steps: int = BLOCK_STEPS, stepper: ChainStepper | None = None) -> Iterator[Block]:
     """Yield the decimated output block by block; the first block starts with the t = 0 sample."""
-    horn = horn_for_scene(scene)
+    tip_motion = horn_for_scene(scene).tip_motion
     stepper = stepper or ChainStepper(scene)
-    u0, v0 = horn_steps(horn, scene.dt, 0, 1)
-    pending = [stepper.start(u0[0], v0[0])]
-    total = scene.steps
-    while stepper.step < total:
-        count = min(block_steps, total - stepper.step)
-        hu, hv = horn_steps(horn, scene.dt, stepper.step + 1, count)
-        pending.append(stepper.advance(hu, hv))
-        yield Block.concatenate(pending, scene.spheres)
-        pending = []
+    index = 0
+    while not stepper.started or stepper.step < scene.steps:
+        first, u, v = tip_motion_block(tip_motion, scene.dt, index, block_steps)
+        block = feed_tip_block(stepper, first, u, v)
+        index += 1
+        if block is not None:
+            yield block
 
 
 def simulate(

@@ -113,9 +113,25 @@ class ChainStepper:
         out_hv = np.empty(count)
         k, d0, lam, inv_m, dt = self._args
         written = self._advance(
-            self.u, self.v, self.a, self.force, horn_u, horn_v, k, d0, lam, inv_m, dt,
-            self.step, every, out_u, out_v, out_f, out_hu, out_hv,
-        )  # fmt: skip
+            self.u,
+            self.v,
+            self.a,
+            self.force,
+            horn_u,
+            horn_v,
+            k,
+            d0,
+            lam,
+            inv_m,
+            dt,
+            self.step,
+            every,
+            out_u,
+            out_v,
+            out_f,
+            out_hu,
+            out_hv,
+        )
         assert written == count
         self.step += steps
         if not (np.isfinite(self.u).all() and np.isfinite(self.v).all()):

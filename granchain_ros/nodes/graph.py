@@ -1,0 +1,209 @@
+"""The whole rig as one node graph in one process: `granchain run`.
+
+One process, one single-threaded executor: the graph is a pipeline (function generator ->
+horn -> chain -> vibrometer -> spectrum) with flow control through /clock, so a second
+thread would only add locking; and in one process the tip motion reaches the chain without
+leaving the machine's memory. Each node is also its own console entry point, so the same
+graph can run as separate processes (or with a real instrument in place of one node).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from granchain_msgs.msg import Spectrum, WaveformBlock
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from ..physics.scene import Scene
+from ..physics.simulate import BLOCK_STEPS
+from .chain import ChainNode
+from .common import stream_qos
+from .convert import from_field, seconds
+from .function_generator import FunctionGeneratorNode
+from .horn import HornNode
+from .spectrum import SpectrumNode
+from .vibrometer import CHANNELS, VibrometerNode, channel_topic
+
+#: Wall-clock seconds the graph may go without progress before `run_graph` gives up.
+STALL_TIMEOUT = 30.0
+
+
+def vibrometer_samples(scene: Scene) -> tuple[int, float]:
+    """(samples per channel, sample rate [Hz]) the vibrometer produces for a whole run."""
+    chain_samples = scene.steps // scene.output_every + 1
+    rate = scene.vibrometer.sample_rate or scene.output_rate
+    decimation = int(round(scene.output_rate / rate))
+    return -(-chain_samples // decimation), scene.output_rate / decimation
+
+
+def node_parameters(scene: Scene) -> dict[str, list[Parameter]]:
+    """Parameters of each node for a scene (what a params file for the graph would hold)."""
+    v = scene.vibrometer
+    samples, rate = vibrometer_samples(scene)
+    return {
+        "function_generator": [
+            Parameter("frequency", value=scene.drive.frequency),
+            Parameter("cycles", value=scene.drive.cycles),
+            Parameter("amplitude", value=scene.drive.amplitude),
+            Parameter("fire_at", value=-1.0),  # fired by run_graph once the graph is connected
+        ],
+        "horn": [
+            Parameter("resonance", value=scene.has("horn_resonance")),
+            Parameter("q_factor", value=scene.q_factor if scene.has("horn_resonance") else 40.0),
+            Parameter("resonance_frequency", value=scene.resonance_frequency),
+            Parameter("time_step", value=scene.dt),
+            Parameter("block_steps", value=BLOCK_STEPS),
+            Parameter("duration", value=scene.duration),
+        ],
+        "chain": [Parameter("scene_yaml", value=scene.to_yaml())],
+        "vibrometer": [
+            Parameter("sample_rate", value=v.sample_rate or 0.0),
+            Parameter("bandwidth", value=v.bandwidth or 0.0),
+            Parameter("noise", value=v.noise_floor is not None),
+            Parameter("noise_floor", value=v.noise_floor or 0.0),
+            Parameter("seed", value=v.seed),
+            Parameter("range", value=v.range or 2.0),
+            Parameter("bits", value=v.bits or 0),
+        ],
+        "spectrum": [
+            Parameter("window", value=samples / rate),
+            Parameter("drive_frequency", value=scene.drive.frequency),
+        ],
+    }
+
+
+@dataclass
+class Channel:
+    chunks: list[np.ndarray] = field(default_factory=list)
+    start: float | None = None
+    sample_rate: float = 0.0
+    count: int = 0
+    next_sequence: int = 0
+    gaps: int = 0
+    source: str = ""
+    target: str = ""
+
+
+class Collector(Node):
+    """Listens to the vibrometer channels, the output spectrum and /diagnostics for `run_graph`."""
+
+    def __init__(self, **kwargs: object) -> None:
+        super().__init__("run_collector", parameter_overrides=[Parameter("use_sim_time", value=True)], **kwargs)
+        self.channels = {c: Channel() for c in CHANNELS}
+        self.spectra: list[Spectrum] = []
+        self.errors: dict[str, str] = {}
+        for c in CHANNELS:
+            self.create_subscription(WaveformBlock, channel_topic(c), self._receiver(c), stream_qos())
+        self.create_subscription(Spectrum, "/spectrum/output", self.spectra.append, stream_qos(8))
+        self.create_subscription(DiagnosticArray, "/diagnostics", self._on_diagnostics, 50)
+
+    def _receiver(self, name: str) -> Callable[[WaveformBlock], None]:
+        channel = self.channels[name]
+
+        def receive(msg: WaveformBlock) -> None:
+            if msg.sequence != channel.next_sequence:
+                channel.gaps += msg.sequence - channel.next_sequence
+            channel.next_sequence = msg.sequence + 1
+            if channel.start is None:
+                channel.start, channel.sample_rate = seconds(msg.header.stamp), msg.sample_rate
+                channel.source, channel.target = msg.source, msg.target
+            samples = from_field(msg.samples).copy()
+            channel.chunks.append(samples)
+            channel.count += len(samples)
+
+        return receive
+
+    def _on_diagnostics(self, msg: DiagnosticArray) -> None:
+        for status in msg.status:
+            if status.level == DiagnosticStatus.ERROR:
+                self.errors[status.name] = status.message
+
+
+@dataclass
+class RunResult:
+    scene: Scene
+    t: np.ndarray  # s
+    input: np.ndarray  # m/s, horn tip velocity as measured
+    output: np.ndarray  # m/s, last-sphere velocity as measured
+    spectrum: Spectrum | None
+    gaps: dict[str, int]
+    errors: dict[str, str]
+    interrupted: bool
+    wall_time: float  # s
+
+    def save_npz(self, path: str) -> None:
+        """Write t, input, output [SI units] and the scene YAML."""
+        np.savez(path, t=self.t, input=self.input, output=self.output, scene=np.array(self.scene.to_yaml()))
+
+
+def run_graph(scene: Scene, progress: Callable[[float], None] | None = None) -> RunResult:
+    """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
+
+    Ctrl-C stops it cleanly; what arrived so far is returned with `interrupted` set.
+    """
+    started = time.perf_counter()
+    context = Context()
+    rclpy.init(context=context)
+    params = node_parameters(scene)
+    nodes: list[Node] = []
+    executor = SingleThreadedExecutor(context=context)
+    interrupted = False
+    try:
+        collector = Collector(context=context)
+        spectrum = SpectrumNode(context=context, parameter_overrides=params["spectrum"])
+        vibrometer = VibrometerNode(context=context, parameter_overrides=params["vibrometer"])
+        chain = ChainNode(context=context, parameter_overrides=params["chain"])
+        horn = HornNode(context=context, parameter_overrides=params["horn"])
+        generator = FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
+        nodes = [collector, spectrum, vibrometer, chain, horn, generator]
+        for node in nodes:
+            executor.add_node(node)
+        expected, _rate = vibrometer_samples(scene)
+        generator.fire(0.0)
+        last_progress, last_count = time.perf_counter(), -1
+        while True:
+            executor.spin_once(timeout_sec=0.05)
+            count = min(c.count for c in collector.channels.values())
+            if count != last_count:
+                last_count, last_progress = count, time.perf_counter()
+                if progress is not None:
+                    progress(min(1.0, count / expected))
+            if count >= expected and collector.spectra:
+                break
+            if chain.done and chain.health[0] == DiagnosticStatus.ERROR:
+                break
+            if time.perf_counter() - last_progress > STALL_TIMEOUT:
+                collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")
+                break
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        for node in nodes:
+            executor.remove_node(node)
+            node.destroy_node()
+        executor.shutdown()
+        rclpy.try_shutdown(context=context)
+    channels = collector.channels if nodes else {c: Channel() for c in CHANNELS}
+    data = {c: np.concatenate(ch.chunks) if ch.chunks else np.zeros(0) for c, ch in channels.items()}
+    n = min(len(d) for d in data.values())
+    first = channels["output"]
+    t = (first.start or 0.0) + np.arange(n) / (first.sample_rate or 1.0)
+    return RunResult(
+        scene=scene,
+        t=t,
+        input=data["input"][:n],
+        output=data["output"][:n],
+        spectrum=collector.spectra[-1] if nodes and collector.spectra else None,
+        gaps={c: ch.gaps for c, ch in channels.items()},
+        errors=dict(collector.errors) if nodes else {},
+        interrupted=interrupted,
+        wall_time=time.perf_counter() - started,
+    )

@@ -1,0 +1,44 @@
+"""Checks shared by scenes and node parameters; each failure is a `SceneError` naming key, value and range."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from .errors import SceneError
+
+
+def number(
+    value: Any,
+    key: str,
+    unit: str,
+    low: float,
+    high: float = math.inf,
+    low_open: bool = True,
+) -> float:
+    """`value` as a finite float in (low, high] (or [low, high] when not `low_open`); numeric strings count."""
+    if isinstance(value, str):
+        try:
+            value = float(value)
+        except ValueError:
+            pass
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise SceneError(key, value, f"must be a number in {unit}")
+    x = float(value)
+    bracket = "(" if low_open else "["
+    upper = "inf)" if math.isinf(high) else f"{high:g}]"
+    allowed = f"must be a finite number in {bracket}{low:g}, {upper} {unit}".rstrip()
+    if not math.isfinite(x) or x > high or (x <= low if low_open else x < low):
+        raise SceneError(key, value, allowed)
+    return x
+
+
+def whole_number(value: Any, key: str, low: int, high: int) -> int:
+    """`value` as an int in [low, high] (a float such as 3.0 counts)."""
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise SceneError(key, value, f"must be a whole number from {low} to {high}")
+    if not low <= value <= high:
+        raise SceneError(key, value, f"must be a whole number from {low} to {high}")
+    return value
