@@ -37,7 +37,7 @@ $(VENV)/.installed: $(VENV)/.msgs setup.py package.xml
 	touch $@
 
 demo: setup
-	$(BIN)/granchain simulate paper-6 --plot paper-6.png
+	$(BIN)/granchain run paper-6 --out paper-6.npz --plot paper-6.png
 
 lint: setup
 	$(BIN)/ruff check granchain_ros tests

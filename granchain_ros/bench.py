@@ -98,3 +98,62 @@ def throughput(sizes: Sequence[int] = (10, 100, 1000), repeats: int = 5, sphere_
         rows.append(row)
         print(f"{n:>6} {row['steps']:>9} {row['kernel_ns']:>9.3f} {row['reference_ns']:>10.3f} {row['ratio']:>7.2f}")
     return rows
+
+
+def _min_time(fn: Callable[[], None], repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | None = None) -> dict:
+    """Wall time of `granchain run` (the node graph) against `granchain simulate` for one scene.
+
+    Two measurements, both in this one benchmark run, each after a warm-up, minimum of
+    `repeats`: the two commands as a user types them (separate processes: imports, start-up,
+    graph set-up and teardown included), and the two paths called in this process (the
+    graph's own overhead over the solve). simulate's time includes its summary analysis, as
+    the graph's includes its spectrum node.
+    """
+    import subprocess
+    import sys
+
+    from .analysis.summary import summarize
+    from .nodes.graph import run_graph
+    from .physics import simulate
+
+    overrides = {"duration": duration} if duration else {}
+    scene = load_scene(scene_name, overrides)
+    extra = [f"--set=duration={duration!r}"] if duration else []
+
+    def command(*args: str) -> Callable[[], None]:
+        argv = [sys.executable, "-m", "granchain_ros.cli", *args, scene_name, *extra]
+        return lambda: subprocess.run(argv, check=True, capture_output=True)
+
+    def run_simulate() -> None:
+        r = simulate(scene)
+        summarize(r.t, r.v, r.horn_v, scene)
+
+    def run_nodes() -> None:
+        result = run_graph(scene)
+        if result.errors or any(result.gaps.values()):
+            raise RuntimeError(f"the graph reported {result.errors or result.gaps}")
+
+    rows = {}
+    for label, sim, graph in (
+        ("commands", command("simulate"), command("run")),
+        ("in-process", run_simulate, run_nodes),
+    ):
+        sim()
+        graph()
+        sim_s = _min_time(sim, repeats)
+        run_s = _min_time(graph, repeats)
+        rows[label] = {"simulate_s": sim_s, "run_s": run_s, "ratio": run_s / sim_s}
+    print(f"{scene.name}, {scene.duration * 1e6:.0f} us simulated; min of {repeats} after a warm-up")
+    print(f"{'':12s} {'simulate [s]':>13s} {'run [s]':>9s} {'run/simulate':>13s}")
+    for label, row in rows.items():
+        print(f"{label:12s} {row['simulate_s']:>13.3f} {row['run_s']:>9.3f} {row['ratio']:>13.2f}")
+    return rows

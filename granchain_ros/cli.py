@@ -114,7 +114,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.duration is not None:
         overrides["duration"] = args.duration
     scene = load_scene(args.scene, overrides)
-    result = run_graph(scene, progress=ProgressBar(f"running {scene.name}"))
+    result = run_graph(
+        scene, progress=ProgressBar(f"running {scene.name}"), log_level="info" if args.verbose else "warn"
+    )
     print(
         f"scene {scene.name}: node graph ran {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us of simulated time "
         f"in {result.wall_time:.2f} s wall{' (interrupted)' if result.interrupted else ''}"
@@ -136,6 +138,18 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.out and len(result.t):
         result.save_npz(args.out)
         print(f"wrote {args.out} (t, input, output in SI units)")
+    if args.plot and len(result.t) > 1:
+        from .viz.figures import waveform_and_spectrum
+
+        path = waveform_and_spectrum(
+            result.t,
+            result.input,
+            result.output,
+            args.plot,
+            title=f"{scene.name}: vibrometer channels and output spectrum (node graph)",
+            drive_frequency=scene.drive.frequency,
+        )
+        print(f"wrote {path}")
     if result.interrupted:
         return 130
     return 1 if result.errors else 0
@@ -146,6 +160,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
     if args.what == "throughput":
         bench.throughput(sizes=args.sizes, repeats=args.repeats)
+    elif args.what == "pipeline":
+        bench.pipeline(args.scene, repeats=args.repeats, duration=args.duration)
     return 0
 
 
@@ -168,10 +184,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, metavar="T", help="simulated time [s] (overrides the scene's)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a scene key")
     p.add_argument("--out", metavar="FILE.npz", help="write the vibrometer channels t, input, output (SI units)")
+    p.add_argument("--plot", metavar="FILE.png", help="write a waveform and spectrum figure")
+    p.add_argument("--verbose", action="store_true", help="show the nodes' info messages")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
-    p.add_argument("what", choices=["throughput"])
+    p.add_argument("what", choices=["throughput", "pipeline"])
+    p.add_argument("--scene", default="paper-6", help="scene for the pipeline benchmark")
+    p.add_argument("--duration", type=float, help="simulated time [s] for the pipeline benchmark")
     p.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000], help="chain lengths")
     p.add_argument("--repeats", type=int, default=5, help="timed repeats (the minimum is reported)")
     p.set_defaults(func=cmd_bench)

@@ -14,7 +14,7 @@ from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
 from ..errors import SceneError
-from ..physics.scene import Scene, load_scene, parse_override, scene_from_dict
+from ..physics.scene import Scene, load_scene, parse_override, scene_from_dict, yaml_load
 from ..physics.simulate import feed_tip_block
 from ..physics.stepper import Block, ChainStepper
 from .common import ERROR, OK, GranchainNode, clock_qos, spin_node, stream_qos
@@ -28,7 +28,7 @@ def scene_from_parameters(scene: str, overrides: list[str] | None, scene_yaml: s
     """The chain node's scene: `scene_yaml` (a whole scene) when given, else `scene` plus KEY=VALUE overrides."""
     if scene_yaml:
         try:
-            data = yaml.safe_load(scene_yaml)
+            data = yaml_load(scene_yaml)
         except yaml.YAMLError as exc:
             raise SceneError("scene_yaml", "<YAML>", f"is not valid YAML: {exc}") from None
         return scene_from_dict(data)

@@ -12,6 +12,7 @@ import rclpy  # noqa: E402
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
 from rcl_interfaces.msg import SetParametersResult  # noqa: E402
 from rclpy.clock import Clock, ClockType  # noqa: E402
+from rclpy.exceptions import InvalidParameterValueException  # noqa: E402
 from rclpy.executors import ExternalShutdownException  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
@@ -87,12 +88,13 @@ class GranchainNode(Node):
         from rcl_interfaces.msg import ParameterDescriptor
 
         self._checks[name] = check
-        value = self.declare_parameter(name, default, ParameterDescriptor(description=description)).value
         try:
-            return check(value)
-        except SceneError as exc:
+            value = self.declare_parameter(name, default, ParameterDescriptor(description=description)).value
+        except InvalidParameterValueException:
             # A bad value from the command line or a params file: refuse to start, say why.
-            raise SceneError(f"{self.get_name()}.{name}", value, exc.allowed) from None
+            exc = self._last_refusal
+            raise SceneError(f"{self.get_name()}: {exc.key}", exc.value, exc.allowed) from None
+        return check(value)
 
     def freeze(self, *names: str) -> None:
         """Refuse further changes of `names` (for example once a run has started)."""
@@ -108,6 +110,7 @@ class GranchainNode(Node):
             try:
                 check(p.value)
             except SceneError as exc:
+                self._last_refusal = exc
                 self.report(WARN, f"refused {p.name}: {exc}")
                 return SetParametersResult(successful=False, reason=str(exc))
         self.on_parameters_changed([p.name for p in params])
@@ -124,8 +127,13 @@ class GranchainNode(Node):
         self._publish_health()
         if not changed:
             return
-        log = {OK: self.get_logger().info, WARN: self.get_logger().warning}.get(level, self.get_logger().error)
-        log(message)
+        # rclpy ties a severity to each logging call site: one call per level.
+        if level == OK:
+            self.get_logger().info(message)
+        elif level == WARN:
+            self.get_logger().warning(message)
+        else:
+            self.get_logger().error(message)
 
     @property
     def health(self) -> tuple[bytes, str, dict]:

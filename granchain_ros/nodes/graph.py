@@ -9,6 +9,8 @@ graph can run as separate processes (or with a real instrument in place of one n
 
 from __future__ import annotations
 
+import signal
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -21,6 +23,7 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.signals import SignalHandlerOptions
 
 from ..physics.scene import Scene
 from ..physics.simulate import BLOCK_STEPS
@@ -144,14 +147,26 @@ class RunResult:
         np.savez(path, t=self.t, input=self.input, output=self.output, scene=np.array(self.scene.to_yaml()))
 
 
-def run_graph(scene: Scene, progress: Callable[[float], None] | None = None) -> RunResult:
+def _raise_interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
+def run_graph(scene: Scene, progress: Callable[[float], None] | None = None, log_level: str = "warn") -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
     Ctrl-C stops it cleanly; what arrived so far is returned with `interrupted` set.
     """
     started = time.perf_counter()
     context = Context()
-    rclpy.init(context=context)
+    # Our own handling of Ctrl-C (KeyboardInterrupt) and SIGTERM: stop, keep what arrived.
+    rclpy.init(
+        context=context,
+        args=["--ros-args", "--log-level", log_level],
+        signal_handler_options=SignalHandlerOptions.NO,
+    )
+    previous_term = signal.getsignal(signal.SIGTERM)
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _raise_interrupt)
     params = node_parameters(scene)
     nodes: list[Node] = []
     executor = SingleThreadedExecutor(context=context)
@@ -186,6 +201,8 @@ def run_graph(scene: Scene, progress: Callable[[float], None] | None = None) -> 
     except KeyboardInterrupt:
         interrupted = True
     finally:
+        if threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGTERM, previous_term)
         for node in nodes:
             executor.remove_node(node)
             node.destroy_node()

@@ -47,6 +47,16 @@ EFFECT_DEFAULTS: dict[str, float] = {
     "vibrometer.bits": 12,
 }
 
+# libyaml's C loader and dumper when PyYAML has them (10x faster; same results for scenes).
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
+def yaml_load(text: str) -> Any:
+    """Parse YAML text (safe loader)."""
+    return yaml.load(text, Loader=_Loader)  # noqa: S506 - a safe loader
+
+
 #: Integrators a scene can select with `solver.method`.
 METHODS: tuple[str, ...] = ("verlet",)
 
@@ -117,7 +127,7 @@ class Scene:
 
     def to_yaml(self) -> str:
         """The scene as YAML (the validated input with defaults filled in)."""
-        return yaml.safe_dump(dict(self.raw), sort_keys=False)
+        return yaml.dump(dict(self.raw), Dumper=_Dumper, sort_keys=False)
 
 
 # --------------------------------------------------------------------------- loading
@@ -131,7 +141,7 @@ def builtin_scenes() -> list[str]:
 
 def _read_yaml(text: str, where: str) -> dict[str, Any]:
     try:
-        data = yaml.safe_load(text)
+        data = yaml_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         at = f" (line {mark.line + 1}, column {mark.column + 1})" if mark is not None else ""
@@ -189,7 +199,7 @@ def parse_override(text: str) -> tuple[str, Any]:
         raise SceneError("--set", text, "must look like KEY=VALUE, for example chain.spheres=7")
     key, _, value = text.partition("=")
     try:
-        parsed = yaml.safe_load(value) if value.strip() else None
+        parsed = yaml_load(value) if value.strip() else None
     except yaml.YAMLError:
         parsed = value
     return key.strip(), parsed
