@@ -8,6 +8,8 @@ BUILD := build/msg_defs
 export ROS_AUTOMATIC_DISCOVERY_RANGE ?= LOCALHOST
 export NUMBA_CACHE_DIR ?= $(CURDIR)/build/numba-cache
 export MPLBACKEND ?= Agg
+# Reference solutions of the accuracy benchmark and tests (recomputed when missing).
+export GRANCHAIN_CACHE ?= $(CURDIR)/build/reference-cache
 
 .PHONY: setup demo test test-hard lint bench clean
 

@@ -12,6 +12,7 @@ from numba import njit
 from .instruments.horn import horn_for_scene
 from .physics import load_scene
 from .physics.contact import chain_constants
+from .physics.scene import Scene
 from .physics.simulate import horn_steps
 from .physics.stepper import ChainStepper
 
@@ -156,4 +157,117 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
     print(f"{'':12s} {'simulate [s]':>13s} {'run [s]':>9s} {'run/simulate':>13s}")
     for label, row in rows.items():
         print(f"{label:12s} {row['simulate_s']:>13.3f} {row['run_s']:>9.3f} {row['ratio']:>13.2f}")
+    return rows
+
+
+def _interpolated_cost(points: list[tuple[float, float]], error: float) -> float:
+    """Wall time at which a method's (error, time) curve reaches `error` (log-log interpolation); nan if never."""
+    pts = sorted(points, key=lambda p: p[1])  # by time
+    best = float("nan")
+    for (e0, t0), (e1, t1) in zip(pts, pts[1:], strict=False):
+        if (e0 - error) * (e1 - error) <= 0 and e0 != e1:
+            f = (np.log(error) - np.log(e0)) / (np.log(e1) - np.log(e0))
+            t = float(np.exp(np.log(t0) + f * (np.log(t1) - np.log(t0))))
+            best = t if not best == best else min(best, t)
+    reached = [t for e, t in pts if e <= error]
+    if reached and not best == best:
+        best = min(reached)
+    return best
+
+
+def convergence_order(measurements: list) -> float:
+    """Measured order: -slope of log(error) against log(steps), over the points above the reference's floor."""
+    pts = [(m.steps, m.errors.relative_l2) for m in measurements if 1e-9 < m.errors.relative_l2 < 0.3]
+    if len(pts) < 2:
+        return float("nan")
+    steps, errors = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
+    return float(-np.polyfit(steps, errors, 1)[0])
+
+
+def accuracy(scene_name: str, methods: Sequence[str] | None = None, out_dir: str = ".", repeats: int = 3,
+             window: float | None = None) -> dict:  # fmt: skip
+    """Work-precision of every integrator on one scene, against its reference; table, figure, orders, targets."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .physics.accuracy import LADDERS, REFERENCE_METHOD, REFERENCE_RTOL, measure, reference_solution, with_solver
+
+    scene = load_scene(scene_name, {"duration": window} if window else None)
+    methods = list(methods or LADDERS)
+    print(
+        f"{scene.name}: {scene.duration * 1e6:.0f} us simulated; reference {REFERENCE_METHOD} rtol {REFERENCE_RTOL:g}"
+    )
+    reference = reference_solution(scene)
+    results: dict[str, list] = {}
+    header = (f"{'method':13s} {'dt/rtol':>9s} {'steps':>8s} {'ms/ms':>9s} {'rel L2':>9s} {'max [m/s]':>10s} "
+              f"{'line [Hz]':>10s} {'period [us]':>11s} {'energy':>9s}")  # fmt: skip
+    print(header)
+    for method in methods:
+        results[method] = []
+        for setting in LADDERS[method]:
+            m = measure(with_solver(scene, method, setting), reference, repeats=repeats)
+            results[method].append(m)
+            e = m.errors
+            print(
+                f"{method:13s} {setting:>9.2g} {m.steps:>8d} {m.cost:>9.3g} {e.relative_l2:>9.2e} "
+                f"{e.max_error:>10.2e} {e.lowest_line:>10.1f} {e.impulse_period * 1e6:>11.3f} {m.energy_error:>9.1e}"
+            )
+    orders = {m: convergence_order(r) for m, r in results.items()}
+    print("measured order (error against steps): " + ", ".join(f"{m} {o:.2f}" for m, o in orders.items()))
+    curves = {m: [(x.errors.relative_l2, x.wall_time) for x in r] for m, r in results.items()}
+    targets = {}
+    for error, fast, slow in ((1e-4, "dopri5", "scipy_dop853"), (1e-3, "dopri5", "verlet")):
+        if fast in curves and slow in curves:
+            t_fast, t_slow = _interpolated_cost(curves[fast], error), _interpolated_cost(curves[slow], error)
+            targets[(error, fast, slow)] = t_slow / t_fast
+            print(f"at relative L2 {error:g}: {fast} {t_fast * 1e3:.1f} ms, {slow} {t_slow * 1e3:.1f} ms, "
+                  f"{slow}/{fast} = {t_slow / t_fast:.1f}x")  # fmt: skip
+    fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
+    for method, r in results.items():
+        ax.loglog([x.wall_time for x in r], [max(x.errors.relative_l2, 1e-12) for x in r], "o-", label=method)
+    ax.set_xlabel("wall time per run [s] (minimum of repeats, after a warm-up)")
+    ax.set_ylabel("relative L2 error of the output velocity")
+    ax.set_title(f"work-precision, {scene.name}, {scene.duration * 1e6:.0f} us")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    from pathlib import Path
+
+    path = Path(out_dir) / f"work-precision-{scene.name}.png"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print(f"wrote {path}")
+    return {"results": results, "orders": orders, "targets": targets, "figure": str(path)}
+
+
+def effects(scene_name: str, repeats: int = 5) -> list[dict]:
+    """Cost per step of the Verlet kernel for each effect set: effects not called for cost nothing."""
+    from itertools import combinations
+
+    from .physics.kernels import KERNEL_EFFECTS
+
+    base = load_scene(scene_name)
+    steps = 400_000
+    hu, hv = horn_steps(horn_for_scene(base).tip_motion, base.dt, 1, steps)
+    rows = []
+    print(f"{base.name}, {base.spheres} spheres: ns per step of the Verlet kernel (no output), min of {repeats}")
+    sets = [frozenset(c) for r in range(len(KERNEL_EFFECTS) + 1) for c in combinations(KERNEL_EFFECTS, r)]
+    for effect_set in sets:
+        overrides = {"effects": sorted(effect_set), "damping": None, "precompression": None, "horn.q_factor": None,
+                     "output.every": 10_000_000}  # fmt: skip
+        scene = load_scene(scene_name, overrides)
+
+        def run(scene: Scene = scene) -> None:
+            stepper = ChainStepper(scene)
+            stepper.start(0.0, 0.0)
+            stepper.advance(hu, hv)
+
+        ns = _best(run, repeats) / steps * 1e9
+        rows.append({"effects": sorted(effect_set), "ns_per_step": ns})
+    plain = rows[0]["ns_per_step"]
+    for row in rows:
+        label = " + ".join(row["effects"]) or "(none)"
+        print(f"  {label:34s} {row['ns_per_step']:7.2f} ns/step  ({row['ns_per_step'] / plain:.2f}x the bare kernel)")
     return rows

@@ -73,6 +73,12 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     from .physics import load_scene, simulate
 
     scene = load_scene(args.scene, _overrides(args.set))
+    if scene.method == "auto":
+        from .physics.accuracy import choose_solver
+
+        choice = choose_solver(scene)
+        print(choice.describe())
+        scene = choice.scene
     started = time.perf_counter()
     result = simulate(scene, progress=ProgressBar(f"simulating {scene.name}"), keep_partial_on_interrupt=True)
     wall = time.perf_counter() - started
@@ -81,10 +87,13 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if len(result.t) < 2:
         return 130 if result.interrupted else 0
     summary = summarize(result.t, result.v, result.horn_v, scene)
-    print(
-        f"scene {scene.name}: {scene.steps} steps of {scene.dt:g} s ({scene.method}), "
-        f"effects: {', '.join(sorted(scene.effects)) or 'none'}; {wall:.2f} s wall"
-    )
+    if scene.method in ("verlet", "rk4"):
+        solver = f"{scene.steps} steps of {scene.dt:g} s ({scene.method})"
+    else:
+        solver = f"{scene.method}, rtol {scene.rtol:g}"
+    effects = ", ".join(sorted(scene.effects)) or "none"
+    print(f"scene {scene.name}: {solver}, effects: {effects}; {wall:.2f} s wall")
+
     for line in summary.lines():
         print("  " + line)
     if args.out:
@@ -114,6 +123,10 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.duration is not None:
         overrides["duration"] = args.duration
     scene = load_scene(args.scene, overrides)
+    if scene.method != "verlet":
+        raise SceneError(
+            "solver.method", scene.method, "granchain run steps the chain node with verlet; use granchain simulate"
+        )
     result = run_graph(
         scene, progress=ProgressBar(f"running {scene.name}"), log_level="info" if args.verbose else "warn"
     )
@@ -158,10 +171,16 @@ def cmd_run(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from . import bench
 
+    if args.scene_arg:
+        args.scene = args.scene_arg
     if args.what == "throughput":
         bench.throughput(sizes=args.sizes, repeats=args.repeats)
     elif args.what == "pipeline":
         bench.pipeline(args.scene, repeats=args.repeats, duration=args.duration)
+    elif args.what == "accuracy":
+        bench.accuracy(args.scene, methods=args.methods, out_dir=args.out, repeats=args.repeats, window=args.duration)
+    elif args.what == "effects":
+        bench.effects(args.scene, repeats=args.repeats)
     return 0
 
 
@@ -189,7 +208,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
-    p.add_argument("what", choices=["throughput", "pipeline"])
+    p.add_argument("what", choices=["throughput", "pipeline", "accuracy", "effects"])
+    p.add_argument("scene_arg", nargs="?", metavar="SCENE", help="scene (accuracy, effects, pipeline)")
+    p.add_argument("--methods", nargs="+", help="integrators for the accuracy benchmark (default: all)")
+    p.add_argument("--out", default=".", help="folder for the work-precision figure")
     p.add_argument("--scene", default="paper-6", help="scene for the pipeline benchmark")
     p.add_argument("--duration", type=float, help="simulated time [s] for the pipeline benchmark")
     p.add_argument("--sizes", type=int, nargs="+", default=[10, 100, 1000], help="chain lengths")

@@ -125,3 +125,19 @@ class HornDrive:
             x += dx
             v += dv
         return x, v
+
+
+def tip_coefficients(horn: Horn) -> np.ndarray:
+    """The horn's closed form as numbers for `tip_at` (compiled integrators that need the tip at any t).
+
+    [kind, amplitude, w, t_burst, decay, w_d, Re h, Im h, x_end, v_end]; kind 0 follows the
+    burst, kind 1 is the resonator.
+    """
+    burst = horn.burst
+    if not horn.resonant:
+        return np.array([0.0, burst.amplitude, burst.angular_frequency, burst.duration, 0, 0, 0, 0, 0, 0])
+    decay, wd, w, h = horn._constants()
+    # The state at the end of the burst, from the burst-side formula (the motion is continuous there).
+    end = horn._resonant_motion(np.array([np.nextafter(burst.duration, 0.0)]))
+    x_end, v_end = float(end[0][0]), float(end[1][0])
+    return np.array([1.0, burst.amplitude, w, burst.duration, decay, wd, h.real, h.imag, x_end, v_end])

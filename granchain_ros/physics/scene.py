@@ -57,8 +57,10 @@ def yaml_load(text: str) -> Any:
     return yaml.load(text, Loader=_Loader)  # noqa: S506 - a safe loader
 
 
-#: Integrators a scene can select with `solver.method`.
-METHODS: tuple[str, ...] = ("verlet",)
+#: Integrators a scene can select with `solver.method` ("auto" with `solver.accuracy`).
+FIXED_STEP_METHODS: tuple[str, ...] = ("verlet", "rk4")
+ADAPTIVE_METHODS: tuple[str, ...] = ("dopri5", "scipy_dop853", "scipy_lsoda", "scipy_radau")
+METHODS: tuple[str, ...] = FIXED_STEP_METHODS + ADAPTIVE_METHODS
 
 _TOP_KEYS = (
     "name",
@@ -105,9 +107,11 @@ class Scene:
     q_factor: float  # 1 (inf without horn_resonance)
     resonance_frequency: float  # Hz
     method: str
-    dt: float  # s
+    dt: float  # s (fixed-step methods: the step; all methods: output grid dt * every, first step)
     duration: float  # s
     output_every: int
+    rtol: float = 1e-6  # adaptive methods: relative tolerance
+    accuracy: float | None = None  # target relative L2 error of the output; method "auto" picks for it
     vibrometer: VibrometerSettings = field(default_factory=lambda: VibrometerSettings())
     raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
 
@@ -314,7 +318,7 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
     )
     wall = _section(data, "wall", ("material", "youngs_modulus", "poisson_ratio"))
     drive = _section(horn, "horn.drive", ("frequency", "cycles", "amplitude"))
-    solver = _section(data, "solver", ("method", "dt"), required=False)
+    solver = _section(data, "solver", ("method", "dt", "rtol", "accuracy"), required=False)
     output = _section(data, "output", ("every",), required=False)
     vibrometer = _section(
         data, "vibrometer", ("sample_rate", "bandwidth", "noise_floor", "seed", "range", "bits"), required=False
@@ -360,9 +364,24 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
     else:
         q_factor, resonance_frequency = math.inf, frequency
 
-    method = solver.get("method", "verlet")
-    if method not in METHODS:
-        raise SceneError("solver.method", method, f"must be one of {', '.join(METHODS)}")
+    accuracy = None
+    if solver.get("accuracy") is not None:
+        accuracy = _number(solver["accuracy"], "solver.accuracy", "(relative L2 error)", 0.0, 1.0)
+    method = solver.get("method", "auto" if accuracy is not None else "verlet")
+    if method not in METHODS and not (method == "auto" and accuracy is not None):
+        allowed = ", ".join(METHODS) + " (or auto, with solver.accuracy)"
+        raise SceneError("solver.method", method, f"must be one of {allowed}")
+    if accuracy is not None and method != "auto":
+        raise SceneError(
+            "solver.accuracy", accuracy, "picks the method itself: leave solver.method out or set it to auto"
+        )
+    rtol = 1e-6
+    if solver.get("rtol") is not None:
+        if method not in ADAPTIVE_METHODS:
+            raise SceneError(
+                "solver.rtol", solver["rtol"], f"applies to the adaptive methods {', '.join(ADAPTIVE_METHODS)}"
+            )
+        rtol = _number(solver["rtol"], "solver.rtol", "", 1e-14, 1.0)
     dt = _number(solver.get("dt", 1.0e-9), "solver.dt", "s", 0.0, 1.0e-3)
     duration = _number(data.get("duration"), "duration", "s", 0.0, 10.0)
     if duration < dt:
@@ -374,6 +393,8 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
     raw = copy.deepcopy(data)
     raw["effects"] = list(effects_raw)
     raw.setdefault("solver", {}).update({"method": method, "dt": dt})
+    if method in ADAPTIVE_METHODS:
+        raw["solver"]["rtol"] = rtol
     raw.setdefault("output", {})["every"] = every
     if "contact_damping" in effects:
         raw["damping"] = damping
@@ -403,6 +424,8 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         dt=dt,
         duration=duration,
         output_every=every,
+        rtol=rtol,
+        accuracy=accuracy,
         vibrometer=vibrometer_settings,
         raw=raw,
     )

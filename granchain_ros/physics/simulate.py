@@ -113,6 +113,12 @@ def simulate(
     With `keep_partial_on_interrupt`, Ctrl-C ends the run and returns what was computed
     so far, flagged `interrupted`, instead of losing it.
     """
+    if scene.method == "auto":
+        from .accuracy import choose_solver
+
+        scene = choose_solver(scene).scene
+    if scene.method != "verlet":
+        return _simulate_general(scene)
     blocks = []
     total = scene.steps
     interrupted = False
@@ -128,3 +134,18 @@ def simulate(
         interrupted = True
     out = Block.concatenate(blocks, scene.spheres)
     return SimulationResult(scene, out.t, out.u, out.v, out.force, out.horn_u, out.horn_v, interrupted)
+
+
+def _simulate_general(scene: Scene) -> SimulationResult:
+    """simulate() for the methods other than Verlet (they need the tip at any time, not in blocks)."""
+    from ..errors import SimulationError
+    from .integrators import forces_on_grid, integrate
+
+    t, y, _stats = integrate(scene)
+    n = scene.spheres
+    if not np.isfinite(y).all():
+        bad = int(np.flatnonzero(~np.isfinite(y).all(axis=1))[0])
+        raise SimulationError(f"{scene.method} gave a non-finite state at t = {t[bad]:.6g} s")
+    horn_u, horn_v = horn_for_scene(scene).tip_motion(t)
+    u, v = y[:, :n].copy(), y[:, n:].copy()
+    return SimulationResult(scene, t, u, v, forces_on_grid(scene, u, v, horn_u, horn_v), horn_u, horn_v)
