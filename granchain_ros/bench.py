@@ -219,11 +219,21 @@ def accuracy(scene_name: str, methods: Sequence[str] | None = None, out_dir: str
     curves = {m: [(x.errors.relative_l2, x.wall_time) for x in r] for m, r in results.items()}
     targets = {}
     for error, fast, slow in ((1e-4, "dopri5", "scipy_dop853"), (1e-3, "dopri5", "verlet")):
-        if fast in curves and slow in curves:
-            t_fast, t_slow = _interpolated_cost(curves[fast], error), _interpolated_cost(curves[slow], error)
+        if fast not in curves or slow not in curves:
+            continue
+        t_fast, t_slow = _interpolated_cost(curves[fast], error), _interpolated_cost(curves[slow], error)
+        if t_slow == t_slow and t_fast == t_fast:
             targets[(error, fast, slow)] = t_slow / t_fast
             print(f"at relative L2 {error:g}: {fast} {t_fast * 1e3:.1f} ms, {slow} {t_slow * 1e3:.1f} ms, "
                   f"{slow}/{fast} = {t_slow / t_fast:.1f}x")  # fmt: skip
+        elif t_fast == t_fast:
+            best = min(curves[slow])
+            slowest = max(t for _, t in curves[slow])
+            targets[(error, fast, slow)] = slowest / t_fast
+            print(
+                f"at relative L2 {error:g}: {fast} {t_fast * 1e3:.1f} ms; {slow} does not get there in its "
+                f"ladder (best {best[0]:.2g} in {best[1] * 1e3:.0f} ms): more than {slowest / t_fast:.1f}x slower"
+            )
     fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
     for method, r in results.items():
         ax.loglog([x.wall_time for x in r], [max(x.errors.relative_l2, 1e-12) for x in r], "o-", label=method)

@@ -80,12 +80,16 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         print(choice.describe())
         scene = choice.scene
     started = time.perf_counter()
-    result = simulate(scene, progress=ProgressBar(f"simulating {scene.name}"), keep_partial_on_interrupt=True)
+    result = simulate(scene, progress=ProgressBar(f"simulating {scene.name}"), keep_partial=True)
     wall = time.perf_counter() - started
     if result.interrupted:
         print(f"interrupted at t = {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us; keeping the part computed")
+    if result.error:
+        print(f"granchain: simulation stopped: {result.error}", file=sys.stderr)
+    for warning in result.warnings:
+        print(f"warning: {warning}", file=sys.stderr)
     if len(result.t) < 2:
-        return 130 if result.interrupted else 0
+        return 1 if result.error else 130 if result.interrupted else 0
     summary = summarize(result.t, result.v, result.horn_v, scene)
     if scene.method in ("verlet", "rk4"):
         solver = f"{scene.steps} steps of {scene.dt:g} s ({scene.method})"
@@ -111,6 +115,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             drive_frequency=scene.drive.frequency,
         )
         print(f"wrote {path}")
+    if result.error:
+        return 1
     return 130 if result.interrupted else 0
 
 

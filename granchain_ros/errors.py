@@ -16,4 +16,11 @@ class SceneError(ValueError):
 
 
 class SimulationError(RuntimeError):
-    """The integration could not go on (for example a non-finite state)."""
+    """The integration could not go on (for example a non-finite state).
+
+    `partial` holds the output computed before the failure, when there is any.
+    """
+
+    def __init__(self, message: str, partial: object | None = None) -> None:
+        super().__init__(message)
+        self.partial = partial

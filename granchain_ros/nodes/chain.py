@@ -16,6 +16,7 @@ from rosgraph_msgs.msg import Clock
 from ..errors import SceneError
 from ..physics.scene import Scene, load_scene, parse_override, scene_from_dict, yaml_load
 from ..physics.simulate import feed_tip_block
+from ..physics.stability import check_step
 from ..physics.stepper import Block, ChainStepper
 from .common import ERROR, OK, GranchainNode, clock_qos, spin_node, stream_qos
 from .convert import from_field, stamp, to_field
@@ -31,8 +32,13 @@ def scene_from_parameters(scene: str, overrides: list[str] | None, scene_yaml: s
             data = yaml_load(scene_yaml)
         except yaml.YAMLError as exc:
             raise SceneError("scene_yaml", "<YAML>", f"is not valid YAML: {exc}") from None
-        return scene_from_dict(data)
-    return load_scene(scene, dict(parse_override(o) for o in overrides or []))
+        result = scene_from_dict(data)
+    else:
+        result = load_scene(scene, dict(parse_override(o) for o in overrides or []))
+    if result.method != "verlet":
+        raise SceneError("solver.method", result.method, "the chain node steps with verlet")
+    check_step(result)
+    return result
 
 
 def state_message(block: Block, sequence: int, scene: Scene) -> ChainState:

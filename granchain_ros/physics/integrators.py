@@ -218,7 +218,10 @@ def _dopri5(  # noqa: ANN202
             for j in range(n + 1):
                 before = _overlap(precompression, j, t, y, horn, d0, n, 0.0, y, r2, r3, r4, r5, False)
                 after = _overlap(precompression, j, t + h, y_new, horn, d0, n, 1.0, y, r2, r3, r4, r5, False)
-                if (before > 0.0) != (after > 0.0):
+                # A contact that only grazes (overlap within the displacement tolerance on both
+                # sides) carries no force worth a step of its own: locating it would only chase
+                # zero-overlap chatter with ever smaller steps.
+                if (before > 0.0) != (after > 0.0) and max(abs(before), abs(after)) > atol[0]:
                     lo, hi = 0.0, 1.0
                     for _ in range(BISECTIONS):
                         mid = 0.5 * (lo + hi)

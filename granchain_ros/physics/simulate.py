@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterator
 
 import numpy as np
 
+from ..errors import SimulationError
 from ..instruments.horn import horn_for_scene
 from .scene import Scene
 from .stepper import Block, ChainStepper
@@ -29,6 +30,8 @@ class SimulationResult:
     horn_u: np.ndarray
     horn_v: np.ndarray
     interrupted: bool = False  # True when the run was stopped (Ctrl-C) before `scene.duration`
+    warnings: list[str] = field(default_factory=list)  # near the step limit, beyond Hertz theory, ...
+    error: str | None = None  # why the run stopped early (the arrays hold what came before)
 
     @property
     def output(self) -> np.ndarray:
@@ -106,22 +109,30 @@ def iter_blocks(scene: Scene, block_steps: int = BLOCK_STEPS, stepper: ChainStep
 def simulate(
     scene: Scene,
     progress: Callable[[float], None] | None = None,
-    keep_partial_on_interrupt: bool = False,
+    keep_partial: bool = False,
 ) -> SimulationResult:
     """Integrate a scene over its duration and return the decimated output.
 
-    With `keep_partial_on_interrupt`, Ctrl-C ends the run and returns what was computed
-    so far, flagged `interrupted`, instead of losing it.
+    A step beyond the method's stability limit is refused (SceneError); warnings (near the
+    limit, overlaps beyond Hertz theory) come back in `warnings`. With `keep_partial`,
+    Ctrl-C or a non-finite state ends the run and returns what was computed so far,
+    flagged `interrupted` or with `error` set, instead of losing it.
     """
+    from .stability import check_step, hertz_flags
+
     if scene.method == "auto":
         from .accuracy import choose_solver
 
         scene = choose_solver(scene).scene
+    warnings = check_step(scene)
     if scene.method != "verlet":
-        return _simulate_general(scene)
+        result = _simulate_general(scene)
+        result.warnings = warnings + hertz_flags(scene, result.u, result.horn_u)
+        return result
     blocks = []
     total = scene.steps
     interrupted = False
+    error = None
     try:
         for block in iter_blocks(scene):
             blocks.append(block)
@@ -129,16 +140,22 @@ def simulate(
                 last = block.first_step + (len(block) - 1) * scene.output_every if len(block) else 0
                 progress(min(1.0, last / total))
     except KeyboardInterrupt:
-        if not keep_partial_on_interrupt:
+        if not keep_partial:
             raise
         interrupted = True
+    except SimulationError as exc:
+        if not keep_partial:
+            raise
+        error = str(exc)
+        if exc.partial is not None:
+            blocks.append(exc.partial)
     out = Block.concatenate(blocks, scene.spheres)
-    return SimulationResult(scene, out.t, out.u, out.v, out.force, out.horn_u, out.horn_v, interrupted)
+    warnings += hertz_flags(scene, out.u, out.horn_u)
+    return SimulationResult(scene, out.t, out.u, out.v, out.force, out.horn_u, out.horn_v, interrupted, warnings, error)
 
 
 def _simulate_general(scene: Scene) -> SimulationResult:
     """simulate() for the methods other than Verlet (they need the tip at any time, not in blocks)."""
-    from ..errors import SimulationError
     from .integrators import forces_on_grid, integrate
 
     t, y, _stats = integrate(scene)

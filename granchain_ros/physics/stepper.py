@@ -102,44 +102,58 @@ class ChainStepper:
         horn_v = np.ascontiguousarray(horn_v, dtype=float)
         steps = len(horn_u)
         every = self.scene.output_every
-        first = self.step + 1
         # Steps in (step, step+steps] that are multiples of `every`.
         count = (self.step + steps) // every - self.step // every
         n = self.scene.spheres
-        out_u = np.empty((count, n))
-        out_v = np.empty((count, n))
-        out_f = np.empty((count, n + 1))
-        out_hu = np.empty(count)
-        out_hv = np.empty(count)
+        saved = (self.u.copy(), self.v.copy(), self.a.copy(), self.force.copy(), self.step)
+        out = (np.empty((count, n)), np.empty((count, n)), np.empty((count, n + 1)), np.empty(count), np.empty(count))
+        written = self._run(horn_u, horn_v, out)
+        assert written == count
+        if not (np.isfinite(self.u).all() and np.isfinite(self.v).all()):
+            self._fail(saved, horn_u, horn_v)
+        return self._block(steps, out)
+
+    def _run(self, horn_u: np.ndarray, horn_v: np.ndarray, out: tuple) -> int:
+        """Take len(horn_u) steps with the kernel, writing the decimated output into `out`."""
         k, d0, lam, inv_m, dt = self._args
         written = self._advance(
-            self.u,
-            self.v,
-            self.a,
-            self.force,
-            horn_u,
-            horn_v,
-            k,
-            d0,
-            lam,
-            inv_m,
-            dt,
-            self.step,
-            every,
-            out_u,
-            out_v,
-            out_f,
-            out_hu,
-            out_hv,
-        )
-        assert written == count
-        self.step += steps
-        if not (np.isfinite(self.u).all() and np.isfinite(self.v).all()):
-            bad = int(np.flatnonzero(~(np.isfinite(self.u) & np.isfinite(self.v)))[0])
-            raise SimulationError(
-                f"the state became non-finite between steps {first} and {self.step} "
-                f"(t <= {self.time:.6g} s), first at sphere {bad + 1}"
-            )
+            self.u, self.v, self.a, self.force, horn_u, horn_v, k, d0, lam, inv_m, dt,
+            self.step, self.scene.output_every, *out,
+        )  # fmt: skip
+        self.step += len(horn_u)
+        return written
+
+    def _block(self, steps: int, out: tuple) -> Block:
+        every = self.scene.output_every
+        count = len(out[3])
         first_recorded = (self.step - steps) // every * every + every
         t = (first_recorded + every * np.arange(count)) * self.scene.dt
-        return Block(t, out_u, out_v, out_f, out_hu, out_hv, first_recorded)
+        return Block(t, *out, first_recorded)
+
+    def _fail(self, saved: tuple, horn_u: np.ndarray, horn_v: np.ndarray) -> None:
+        """The block went non-finite: find the first bad step and sphere, keep the output before it."""
+        self.u[:], self.v[:], self.a[:], self.force[:], self.step = saved[0], saved[1], saved[2], saved[3], saved[4]
+        n, every = self.scene.spheres, self.scene.output_every
+        bad_step, bad_sphere = len(horn_u), 0
+        for s in range(len(horn_u)):
+            self._run(
+                horn_u[s : s + 1], horn_v[s : s + 1], tuple(np.empty((1,) + x) for x in ((n,), (n,), (n + 1,), (), ()))
+            )
+            # Positions are updated first within a step: a bad position points at the sphere it started in.
+            bad_u, bad_v = ~np.isfinite(self.u), ~np.isfinite(self.v)
+            if bad_u.any() or bad_v.any():
+                bad_step, bad_sphere = s, int(np.flatnonzero(bad_u if bad_u.any() else bad_v)[0])
+                break
+        # Redo the good steps with output, so nothing computed before the failure is lost.
+        self.u[:], self.v[:], self.a[:], self.force[:], self.step = saved[0], saved[1], saved[2], saved[3], saved[4]
+        good = bad_step
+        count = (self.step + good) // every - self.step // every
+        out = (np.empty((count, n)), np.empty((count, n)), np.empty((count, n + 1)), np.empty(count), np.empty(count))
+        self._run(horn_u[:good], horn_v[:good], out)
+        partial = self._block(good, out)
+        step = self.step + 1
+        raise SimulationError(
+            f"the state became non-finite at step {step} (t = {step * self.scene.dt:.9g} s), "
+            f"first at sphere {bad_sphere + 1}; the output up to step {self.step} is kept",
+            partial=partial,
+        )

@@ -1,0 +1,208 @@
+"""Hard cases stay numerically stable, for every integrator, or are refused before they start.
+
+Fast cases run in `make test`; the long ones are marked `hard` and run in `make test-hard`
+(they print what they measured).
+"""
+
+import resource
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from granchain_ros.analysis.energy import energy_balance, mechanical_energy, overlaps
+from granchain_ros.cli import main
+from granchain_ros.errors import SceneError, SimulationError
+from granchain_ros.physics import Block, ChainStepper, chain_constants, iter_blocks, load_scene, simulate
+from granchain_ros.physics.accuracy import with_solver
+from granchain_ros.physics.stability import step_limit
+
+FAST_METHODS = [("verlet", 1e-9), ("rk4", 1e-9), ("dopri5", 1e-8)]
+ALL_METHODS = [*FAST_METHODS, ("scipy_dop853", 1e-8), ("scipy_lsoda", 1e-8), ("scipy_radau", 1e-6)]
+NO_PRECOMPRESSION = {"effects": ["contact_damping", "horn_resonance"], "precompression": None}
+
+
+def run(scene, method, setting):
+    return simulate(with_solver(scene, method, setting))
+
+
+def balance_error(scene, r):
+    b = energy_balance(r.t, r.u, r.v, r.horn_u, r.horn_v, chain_constants(scene))
+    return np.abs(b.residual).max() / abs(b.work[-1])
+
+
+@pytest.mark.parametrize("method, setting", ALL_METHODS)
+def test_sonic_vacuum_at_3_um_drive(method, setting):
+    """Zero precompression, 3 um tip amplitude: spheres separate and re-collide all the time."""
+    scene = load_scene("paper-6", {**NO_PRECOMPRESSION, "horn.drive.amplitude": 3e-6, "duration": 60e-6,
+                                   "output.every": 1})  # fmt: skip
+    r = run(scene, method, setting)
+    assert np.isfinite(r.v).all() and np.isfinite(r.u).all()
+    open_fraction = (overlaps(r.u, r.horn_u, chain_constants(scene)) <= 0).mean()
+    assert open_fraction > 0.1  # contacts really do open (15% of contact-samples with Verlet)
+    assert np.abs(r.v).max() < 5.0  # no spurious energy: the horn tip moves at < 1.4 m/s
+    assert balance_error(scene, r) < 5e-3
+
+
+@pytest.mark.parametrize("method, setting", FAST_METHODS)
+def test_clatter_after_the_burst(method, setting):
+    """After a short hard burst an undamped chain rattles: thousands of contact onsets and losses at
+    overlaps down to the smallest doubles, with the energy it was given conserved."""
+    scene = load_scene("paper-10", {"effects": [], "damping": None, "precompression": None, "horn.q_factor": None,
+                                    "horn.drive.cycles": 4, "horn.drive.amplitude": 3e-6, "duration": 1e-3,
+                                    "output.every": 2})  # fmt: skip
+    r = run(scene, method, setting)
+    c = chain_constants(scene)
+    closed = overlaps(r.u, r.horn_u, c) > 0
+    changes = int(np.count_nonzero(closed[1:] != closed[:-1]))
+    assert changes > 1500
+    energy = mechanical_energy(r.u, r.v, r.horn_u, c)
+    after = energy[r.t > scene.drive.duration + 1e-6]
+    assert np.isfinite(energy).all()
+    assert (after.max() - after.min()) / after.mean() < (1e-5 if method == "verlet" else 1e-3)
+
+
+@pytest.mark.parametrize("modulus", [0.5e9, 2.45e9, 70e9, 400e9])
+@pytest.mark.parametrize("method, setting", FAST_METHODS)
+def test_wall_stiffness_contrast(method, setting, modulus):
+    scene = load_scene("paper-6", {"wall.material": None, "wall.youngs_modulus": modulus, "wall.poisson_ratio": 0.3,
+                                   "duration": 80e-6, "output.every": 1})  # fmt: skip
+    r = run(scene, method, setting)
+    assert np.isfinite(r.v).all()
+    assert balance_error(scene, r) < 5e-3
+
+
+@pytest.mark.parametrize("spheres", [1, 2])
+@pytest.mark.parametrize("method, setting", FAST_METHODS)
+def test_one_and_two_spheres(method, setting, spheres):
+    scene = load_scene("paper-3", {"chain.spheres": spheres, "duration": 100e-6, "output.every": 1})
+    r = run(scene, method, setting)
+    assert r.v.shape[1] == spheres and np.isfinite(r.v).all()
+    assert balance_error(scene, r) < 5e-3
+
+
+def test_huge_precompression_is_static_and_flagged():
+    scene = load_scene("paper-6", {"precompression": 500.0, "horn.drive.amplitude": 0.0, "duration": 20e-6})
+    r = simulate(scene)
+    assert np.abs(r.u).max() < 1e-9 * chain_constants(scene).static_overlap.min()
+    assert any("yield" in w or "radius" in w for w in r.warnings)
+
+
+@pytest.mark.parametrize("frequency, duration", [(1e3, 1.2e-3), (2e6, 20e-6)])
+@pytest.mark.parametrize("method, setting", FAST_METHODS)
+def test_drive_frequencies_from_1_khz_to_2_mhz(method, setting, frequency, duration):
+    amplitude = 1e-6 if frequency < 1e5 else 2e-8
+    scene = load_scene("paper-6", {"horn.drive.frequency": frequency, "horn.drive.cycles": 1, "duration": duration,
+                                   "horn.drive.amplitude": amplitude})  # fmt: skip
+    r = run(scene, method, setting)
+    assert np.isfinite(r.v).all() and np.abs(r.v).max() > 0
+
+
+def test_step_near_the_limit_warns_and_beyond_it_is_refused(capsys):
+    scene = load_scene("paper-6")
+    limit = step_limit(with_solver(scene, "verlet", 1e-9)).dt_limit
+    assert 1e-7 < limit < 1e-5  # sub-microsecond contact periods at the expected overlap
+    near = with_solver(scene, "verlet", 10e-9)
+    # A scene whose output interval admits a step near the limit:
+    near = load_scene("paper-6", {"solver.dt": 0.6 * limit, "output.every": 1, "duration": 50 * limit})
+    assert any("near" in w for w in simulate(near).warnings)
+    with pytest.raises(SceneError, match="solver.dt") as refused:
+        simulate(load_scene("paper-6", {"solver.dt": 1.1 * limit, "output.every": 1, "duration": 50 * limit}))
+    assert f"{limit:.3g}" in str(refused.value)
+    assert main(["simulate", "paper-6", "--set", f"solver.dt={1.1 * limit!r}", "--set", "output.every=1"]) == 2
+    assert "stability limit" in capsys.readouterr().err
+
+
+def test_overlaps_beyond_hertz_are_flagged(capsys):
+    scene = load_scene("paper-6", {"horn.drive.amplitude": 40e-6, "duration": 40e-6})
+    r = simulate(scene)
+    assert r.warnings and any("Hertz" in w for w in r.warnings)
+    assert main(["simulate", "paper-6", "--set", "horn.drive.amplitude=40e-6", "--set", "duration=40e-6"]) == 0
+    assert "warning:" in capsys.readouterr().err
+
+
+def test_nan_arising_in_a_run_names_step_time_and_sphere_and_keeps_the_output():
+    scene = load_scene("paper-6", {"duration": 100e-6, "output.every": 1})
+    push = np.zeros(6)
+    push[2] = 1e300  # overflows to inf within a step, then inf - inf = nan
+    stepper = ChainStepper(scene, initial_velocity=push)
+    with pytest.raises(SimulationError, match=r"step 1 \(t = 1e-09 s\), first at sphere") as failure:
+        list(iter_blocks(scene, stepper=stepper))
+    assert failure.value.partial is not None and len(failure.value.partial) == 0
+
+    # Later in a run: everything before the failing step is kept.
+    short = load_scene("paper-6", {"duration": 10e-6, "output.every": 1})
+    stepper = ChainStepper(short)
+    blocks = list(iter_blocks(short, stepper=stepper))
+    kept = len(Block.concatenate(blocks, 6))
+    stepper.v[4] = np.nan
+    with pytest.raises(SimulationError, match=r"step 10001 \(t = 1.0001e-05 s\), first at sphere 5") as failure:
+        stepper.advance(np.zeros(100), np.zeros(100))
+    assert kept == 10001 and len(failure.value.partial) == 0
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    spheres=st.integers(1, 12),
+    amplitude=st.floats(0.05e-6, 2.5e-6),
+    frequency=st.floats(30e3, 150e3),
+    precompression=st.one_of(st.none(), st.floats(1e-3, 1.0)),
+    damping=st.one_of(st.none(), st.floats(0.0, 1.0)),
+    wall=st.sampled_from(["acrylic", "ptfe", "chrome_steel", "tungsten_carbide"]),
+)
+def test_random_valid_scenes(spheres, amplitude, frequency, precompression, damping, wall):
+    effects = ["horn_resonance"]
+    overrides = {"chain.spheres": spheres, "horn.drive.amplitude": amplitude, "horn.drive.frequency": frequency,
+                 "wall.material": wall, "duration": 40e-6, "output.every": 1,
+                 "precompression": precompression, "damping": damping}  # fmt: skip
+    if precompression is not None:
+        effects.append("precompression")
+    if damping is not None:
+        effects.append("contact_damping")
+    scene = load_scene("paper-6", {**overrides, "effects": effects})
+    verlet = simulate(scene)
+    assert np.isfinite(verlet.v).all()
+    assert balance_error(scene, verlet) < 1e-2
+    adaptive = run(scene, "dopri5", 1e-9)
+    scale = np.linalg.norm(adaptive.v)
+    # Verlet at 1 ns is first order through contact changes: agreement to its measured error level.
+    assert np.linalg.norm(verlet.v - adaptive.v) <= 2e-2 * scale
+
+
+# ----------------------------------------------------------------------------- make test-hard
+
+
+@pytest.mark.hard
+def test_long_chain_of_10000_spheres_without_nan_or_memory_growth():
+    scene = load_scene("paper-6", {"chain.spheres": 10_000, "duration": 2e-3, "output.every": 100_000})
+    rss = []
+    for i, block in enumerate(iter_blocks(scene)):
+        assert np.isfinite(block.v).all()
+        if i % 5 == 0:
+            rss.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+    growth = (rss[-1] - rss[1]) / 1024
+    print(f"\n10000 spheres, {scene.steps} steps: peak RSS grew {growth:.1f} MiB after the first blocks")
+    assert growth < 50
+
+
+@pytest.mark.hard
+@pytest.mark.parametrize("method, setting", FAST_METHODS)
+def test_energy_over_ten_million_steps_without_damping(method, setting):
+    dt = setting if method != "dopri5" else 1e-9
+    scene = load_scene("paper-6", {"effects": ["precompression"], "damping": None, "horn.q_factor": None,
+                                   "horn.drive.cycles": 5, "duration": 1e7 * dt, "output.every": 1000})  # fmt: skip
+    r = run(scene, method, setting)
+    energy = mechanical_energy(r.u, r.v, r.horn_u, chain_constants(scene))
+    after = energy[r.t > scene.drive.duration + 1e-6]
+    tenth = len(after) // 10
+    drift = (after[-tenth:].mean() - after[:tenth].mean()) / after[:tenth].mean()
+    spread = (after.max() - after.min()) / after.mean()
+    rate = drift / (r.t[-1] - scene.drive.duration)
+    print(f"\n{method}: energy over {r.t[-1] * 1e3:.1f} ms: spread {spread:.2e}, drift {drift:.2e} "
+          f"({rate:.2e} per second)")  # fmt: skip
+    assert np.isfinite(energy).all()
+    if method == "verlet":
+        assert spread < 1e-5 and abs(drift) < 1e-6  # bounded, no secular drift
+    else:
+        assert abs(drift) < 1e-3
