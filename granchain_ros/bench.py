@@ -44,13 +44,9 @@ def reference_loop(u, v, a, force, horn_u, horn_v, k, d0, lam, inv_m, dt):  # no
 
 
 def _best(fn: Callable[[], None], repeats: int) -> float:
-    fn()  # warm-up (compilation, caches)
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
+    """Minimum wall time of `repeats` runs after a warm-up run (compilation, caches)."""
+    fn()
+    return _min_time(fn, repeats)
 
 
 def _throughput_row(n: int, repeats: int, sphere_steps: float) -> dict:

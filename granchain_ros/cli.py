@@ -7,6 +7,7 @@ import os
 import sys
 import time
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 # DDS traffic stays on this machine unless the user has said otherwise.
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -14,6 +15,9 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 import numpy as np  # noqa: E402
 
 from .errors import SceneError, SimulationError  # noqa: E402
+
+if TYPE_CHECKING:
+    from .physics.scene import Scene
 
 EXIT_BAD_INPUT = 2
 
@@ -56,6 +60,13 @@ def _overrides(pairs: Sequence[str]) -> dict:
     from .physics.scene import parse_override
 
     return dict(parse_override(p) for p in pairs)
+
+
+def _plot(t: np.ndarray, input_v: np.ndarray, output_v: np.ndarray, path: str, title: str, scene: Scene) -> None:
+    from .viz.figures import waveform_and_spectrum
+
+    written = waveform_and_spectrum(t, input_v, output_v, path, title=title, drive_frequency=scene.drive.frequency)
+    print(f"wrote {written}")
 
 
 def cmd_scenes(args: argparse.Namespace) -> int:
@@ -104,17 +115,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         result.save_npz(args.out)
         print(f"wrote {args.out} (t, u, v, force, horn_u, horn_v in SI units)")
     if args.plot:
-        from .viz.figures import waveform_and_spectrum
-
-        path = waveform_and_spectrum(
-            result.t,
-            result.horn_v,
-            result.output,
-            args.plot,
-            title=f"{scene.name}: velocities and output spectrum",
-            drive_frequency=scene.drive.frequency,
-        )
-        print(f"wrote {path}")
+        _plot(result.t, result.horn_v, result.output, args.plot, f"{scene.name}: velocities and output spectrum", scene)
     if result.error:
         return 1
     return 130 if result.interrupted else 0
@@ -158,17 +159,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         result.save_npz(args.out)
         print(f"wrote {args.out} (t, input, output in SI units)")
     if args.plot and len(result.t) > 1:
-        from .viz.figures import waveform_and_spectrum
-
-        path = waveform_and_spectrum(
-            result.t,
-            result.input,
-            result.output,
-            args.plot,
-            title=f"{scene.name}: vibrometer channels and output spectrum (node graph)",
-            drive_frequency=scene.drive.frequency,
-        )
-        print(f"wrote {path}")
+        title = f"{scene.name}: vibrometer channels and output spectrum (node graph)"
+        _plot(result.t, result.input, result.output, args.plot, title, scene)
     if result.interrupted:
         return 130
     return 1 if result.errors else 0
@@ -187,6 +179,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
         bench.accuracy(args.scene, methods=args.methods, out_dir=args.out, repeats=args.repeats, window=args.duration)
     elif args.what == "effects":
         bench.effects(args.scene, repeats=args.repeats)
+    elif args.what == "stress":
+        from .stress import table
+
+        table(hard=args.hard)
     return 0
 
 
@@ -211,10 +207,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="FILE.npz", help="write the vibrometer channels t, input, output (SI units)")
     p.add_argument("--plot", metavar="FILE.png", help="write a waveform and spectrum figure")
     p.add_argument("--verbose", action="store_true", help="show the nodes' info messages")
+    p.add_argument(
+        "--discoverable",
+        action="store_true",
+        help="let other processes on this machine see the graph (default: the graph is private to this run)",
+    )
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
-    p.add_argument("what", choices=["throughput", "pipeline", "accuracy", "effects"])
+    p.add_argument("what", choices=["throughput", "pipeline", "accuracy", "effects", "stress"])
+    p.add_argument("--hard", action="store_true", help="stress: include the long cases")
     p.add_argument("scene_arg", nargs="?", metavar="SCENE", help="scene (accuracy, effects, pipeline)")
     p.add_argument("--methods", nargs="+", help="integrators for the accuracy benchmark (default: all)")
     p.add_argument("--out", default=".", help="folder for the work-precision figure")

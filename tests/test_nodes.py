@@ -207,7 +207,10 @@ def test_interrupted_run_stops_cleanly_and_keeps_what_arrived(tmp_path):
     )
     deadline = time.time() + 60
     first = proc.stderr.readline()  # the progress bar's first line: the graph is running
-    assert first.startswith("running paper-3") and time.time() < deadline, first
+    if not first.startswith("running paper-3"):
+        proc.kill()
+        pytest.fail(first + proc.stderr.read())
+    assert time.time() < deadline
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 130, stderr

@@ -4,27 +4,19 @@ Fast cases run in `make test`; the long ones are marked `hard` and run in `make 
 (they print what they measured).
 """
 
-import resource
-
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from granchain_ros.analysis.energy import energy_balance, mechanical_energy, overlaps
+from granchain_ros import stress
+from granchain_ros.analysis.energy import energy_balance
 from granchain_ros.cli import main
 from granchain_ros.errors import SceneError, SimulationError
 from granchain_ros.physics import Block, ChainStepper, chain_constants, iter_blocks, load_scene, simulate
 from granchain_ros.physics.accuracy import with_solver
 from granchain_ros.physics.stability import step_limit
-
-FAST_METHODS = [("verlet", 1e-9), ("rk4", 1e-9), ("dopri5", 1e-8)]
-ALL_METHODS = [*FAST_METHODS, ("scipy_dop853", 1e-8), ("scipy_lsoda", 1e-8), ("scipy_radau", 1e-6)]
-NO_PRECOMPRESSION = {"effects": ["contact_damping", "horn_resonance"], "precompression": None}
-
-
-def run(scene, method, setting):
-    return simulate(with_solver(scene, method, setting))
+from granchain_ros.stress import ALL_METHODS, FAST_METHODS
 
 
 def balance_error(scene, r):
@@ -32,54 +24,38 @@ def balance_error(scene, r):
     return np.abs(b.residual).max() / abs(b.work[-1])
 
 
+def run(scene, method, setting):
+    return simulate(with_solver(scene, method, setting))
+
+
 @pytest.mark.parametrize("method, setting", ALL_METHODS)
 def test_sonic_vacuum_at_3_um_drive(method, setting):
-    """Zero precompression, 3 um tip amplitude: spheres separate and re-collide all the time."""
-    scene = load_scene("paper-6", {**NO_PRECOMPRESSION, "horn.drive.amplitude": 3e-6, "duration": 60e-6,
-                                   "output.every": 1})  # fmt: skip
-    r = run(scene, method, setting)
-    assert np.isfinite(r.v).all() and np.isfinite(r.u).all()
-    open_fraction = (overlaps(r.u, r.horn_u, chain_constants(scene)) <= 0).mean()
-    assert open_fraction > 0.1  # contacts really do open (15% of contact-samples with Verlet)
-    assert np.abs(r.v).max() < 5.0  # no spurious energy: the horn tip moves at < 1.4 m/s
-    assert balance_error(scene, r) < 5e-3
+    f = stress.sonic_vacuum(method, setting)
+    assert f["finite"]
+    assert f["open_fraction"] > 0.3  # contacts really do open (47% of contact-samples with Verlet)
+    assert 1.0 < f["peak_velocity"] < 5.0  # the tip moves at 1.38 m/s; a hit can double it, no more
+    assert f["balance_error"] < 5e-3
 
 
 @pytest.mark.parametrize("method, setting", FAST_METHODS)
 def test_clatter_after_the_burst(method, setting):
-    """After a short hard burst an undamped chain rattles: thousands of contact onsets and losses at
-    overlaps down to the smallest doubles, with the energy it was given conserved."""
-    scene = load_scene("paper-10", {"effects": [], "damping": None, "precompression": None, "horn.q_factor": None,
-                                    "horn.drive.cycles": 4, "horn.drive.amplitude": 3e-6, "duration": 1e-3,
-                                    "output.every": 2})  # fmt: skip
-    r = run(scene, method, setting)
-    c = chain_constants(scene)
-    closed = overlaps(r.u, r.horn_u, c) > 0
-    changes = int(np.count_nonzero(closed[1:] != closed[:-1]))
-    assert changes > 1500
-    energy = mechanical_energy(r.u, r.v, r.horn_u, c)
-    after = energy[r.t > scene.drive.duration + 1e-6]
-    assert np.isfinite(energy).all()
-    assert (after.max() - after.min()) / after.mean() < (1e-5 if method == "verlet" else 1e-3)
+    f = stress.clatter(method, setting)
+    assert f["finite"] and f["contact_changes"] > 1500
+    assert f["energy_spread"] < (1e-5 if method == "verlet" else 1e-3)  # the undamped chain keeps its energy
 
 
 @pytest.mark.parametrize("modulus", [0.5e9, 2.45e9, 70e9, 400e9])
 @pytest.mark.parametrize("method, setting", FAST_METHODS)
 def test_wall_stiffness_contrast(method, setting, modulus):
-    scene = load_scene("paper-6", {"wall.material": None, "wall.youngs_modulus": modulus, "wall.poisson_ratio": 0.3,
-                                   "duration": 80e-6, "output.every": 1})  # fmt: skip
-    r = run(scene, method, setting)
-    assert np.isfinite(r.v).all()
-    assert balance_error(scene, r) < 5e-3
+    f = stress.wall_stiffness(method, setting, modulus)
+    assert f["finite"] and f["balance_error"] < 5e-3
 
 
 @pytest.mark.parametrize("spheres", [1, 2])
 @pytest.mark.parametrize("method, setting", FAST_METHODS)
 def test_one_and_two_spheres(method, setting, spheres):
-    scene = load_scene("paper-3", {"chain.spheres": spheres, "duration": 100e-6, "output.every": 1})
-    r = run(scene, method, setting)
-    assert r.v.shape[1] == spheres and np.isfinite(r.v).all()
-    assert balance_error(scene, r) < 5e-3
+    f = stress.few_spheres(method, setting, spheres)
+    assert f["finite"] and f["spheres"] == spheres and f["balance_error"] < 5e-3
 
 
 def test_huge_precompression_is_static_and_flagged():
@@ -89,14 +65,11 @@ def test_huge_precompression_is_static_and_flagged():
     assert any("yield" in w or "radius" in w for w in r.warnings)
 
 
-@pytest.mark.parametrize("frequency, duration", [(1e3, 1.2e-3), (2e6, 20e-6)])
+@pytest.mark.parametrize("frequency", [1e3, 2e6])
 @pytest.mark.parametrize("method, setting", FAST_METHODS)
-def test_drive_frequencies_from_1_khz_to_2_mhz(method, setting, frequency, duration):
-    amplitude = 1e-6 if frequency < 1e5 else 2e-8
-    scene = load_scene("paper-6", {"horn.drive.frequency": frequency, "horn.drive.cycles": 1, "duration": duration,
-                                   "horn.drive.amplitude": amplitude})  # fmt: skip
-    r = run(scene, method, setting)
-    assert np.isfinite(r.v).all() and np.abs(r.v).max() > 0
+def test_drive_frequencies_from_1_khz_to_2_mhz(method, setting, frequency):
+    f = stress.drive_frequency(method, setting, frequency)
+    assert f["finite"] and f["peak_velocity"] > 0
 
 
 def test_step_near_the_limit_warns_and_beyond_it_is_refused(capsys):
@@ -175,34 +148,19 @@ def test_random_valid_scenes(spheres, amplitude, frequency, precompression, damp
 
 @pytest.mark.hard
 def test_long_chain_of_10000_spheres_without_nan_or_memory_growth():
-    scene = load_scene("paper-6", {"chain.spheres": 10_000, "duration": 2e-3, "output.every": 100_000})
-    rss = []
-    for i, block in enumerate(iter_blocks(scene)):
-        assert np.isfinite(block.v).all()
-        if i % 5 == 0:
-            rss.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
-    growth = (rss[-1] - rss[1]) / 1024
-    print(f"\n10000 spheres, {scene.steps} steps: peak RSS grew {growth:.1f} MiB after the first blocks")
-    assert growth < 50
+    f = stress.long_chain()
+    print(f"\n10000 spheres, {f['steps']} steps: peak RSS grew {f['rss_growth_mib']:.1f} MiB after the first blocks")
+    assert f["finite"] and f["rss_growth_mib"] < 50
 
 
 @pytest.mark.hard
 @pytest.mark.parametrize("method, setting", FAST_METHODS)
 def test_energy_over_ten_million_steps_without_damping(method, setting):
-    dt = setting if method != "dopri5" else 1e-9
-    scene = load_scene("paper-6", {"effects": ["precompression"], "damping": None, "horn.q_factor": None,
-                                   "horn.drive.cycles": 5, "duration": 1e7 * dt, "output.every": 1000})  # fmt: skip
-    r = run(scene, method, setting)
-    energy = mechanical_energy(r.u, r.v, r.horn_u, chain_constants(scene))
-    after = energy[r.t > scene.drive.duration + 1e-6]
-    tenth = len(after) // 10
-    drift = (after[-tenth:].mean() - after[:tenth].mean()) / after[:tenth].mean()
-    spread = (after.max() - after.min()) / after.mean()
-    rate = drift / (r.t[-1] - scene.drive.duration)
-    print(f"\n{method}: energy over {r.t[-1] * 1e3:.1f} ms: spread {spread:.2e}, drift {drift:.2e} "
-          f"({rate:.2e} per second)")  # fmt: skip
-    assert np.isfinite(energy).all()
+    f = stress.long_energy(method, setting)
+    print(f"\n{method}: 10 ms undamped: energy spread {f['energy_spread']:.2e}, drift {f['drift']:.2e} "
+          f"({f['drift_per_second']:.2e} per second)")  # fmt: skip
+    assert f["finite"]
     if method == "verlet":
-        assert spread < 1e-5 and abs(drift) < 1e-6  # bounded, no secular drift
+        assert f["energy_spread"] < 1e-5 and abs(f["drift"]) < 1e-6  # bounded, no secular drift
     else:
-        assert abs(drift) < 1e-3
+        assert abs(f["drift"]) < 1e-3

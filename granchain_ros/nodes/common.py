@@ -155,6 +155,17 @@ def checked(fn: Callable[..., Any], key: str, *args: Any, **kwargs: Any) -> Vali
     return lambda value: fn(value, key, *args, **kwargs)
 
 
+def flag(key: str) -> Validator:
+    """A validator for a true/false parameter."""
+
+    def check(value: Any) -> bool:
+        if not isinstance(value, bool):
+            raise SceneError(key, value, "must be true or false")
+        return value
+
+    return check
+
+
 def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
     """Run one node until Ctrl-C or shutdown; bad parameters exit 2 with the reason, no traceback."""
     import sys

@@ -9,6 +9,7 @@ graph can run as separate processes (or with a real instrument in place of one n
 
 from __future__ import annotations
 
+import os
 import signal
 import threading
 import time
@@ -147,26 +148,45 @@ class RunResult:
         np.savez(path, t=self.t, input=self.input, output=self.output, scene=np.array(self.scene.to_yaml()))
 
 
-def _raise_interrupt(signum: int, frame: object) -> None:
-    raise KeyboardInterrupt
+def _restore_env(name: str, value: str | None) -> None:
+    if value is None:
+        os.environ.pop(name, None)
+    else:
+        os.environ[name] = value
 
 
-def run_graph(scene: Scene, progress: Callable[[float], None] | None = None, log_level: str = "warn") -> RunResult:
+def run_graph(
+    scene: Scene,
+    progress: Callable[[float], None] | None = None,
+    log_level: str = "warn",
+    discoverable: bool = False,
+) -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
-    Ctrl-C stops it cleanly; what arrived so far is returned with `interrupted` set.
+    Ctrl-C stops it cleanly; what arrived so far is returned with `interrupted` set. Unless
+    `discoverable`, the graph's DDS participant discovers no other process
+    (ROS_AUTOMATIC_DISCOVERY_RANGE=OFF for it), so two runs on one machine never mix their
+    streams; with `discoverable` it follows the environment (LOCALHOST by default).
     """
     started = time.perf_counter()
     context = Context()
-    # Our own handling of Ctrl-C (KeyboardInterrupt) and SIGTERM: stop, keep what arrived.
+    saved_range = os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE")
+    if not discoverable:
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "OFF"
+    # rclpy installs no signal handlers for this context: run_graph handles Ctrl-C and SIGTERM.
     rclpy.init(
         context=context,
         args=["--ros-args", "--log-level", log_level],
         signal_handler_options=SignalHandlerOptions.NO,
     )
-    previous_term = signal.getsignal(signal.SIGTERM)
-    if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, _raise_interrupt)
+    # Ctrl-C and SIGTERM only set a flag that the spin loop checks: an exception raised
+    # asynchronously inside rclpy's C++ (taking a message) would surface as a RuntimeError.
+    stop = threading.Event()
+    main_thread = threading.current_thread() is threading.main_thread()
+    previous = {}
+    if main_thread:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            previous[sig] = signal.signal(sig, lambda signum, frame: stop.set())
     params = node_parameters(scene)
     nodes: list[Node] = []
     executor = SingleThreadedExecutor(context=context)
@@ -179,12 +199,13 @@ def run_graph(scene: Scene, progress: Callable[[float], None] | None = None, log
         horn = HornNode(context=context, parameter_overrides=params["horn"])
         generator = FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
         nodes = [collector, spectrum, vibrometer, chain, horn, generator]
+        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
         for node in nodes:
             executor.add_node(node)
         expected, _rate = vibrometer_samples(scene)
         generator.fire(0.0)
         last_progress, last_count = time.perf_counter(), -1
-        while True:
+        while not stop.is_set():
             executor.spin_once(timeout_sec=0.05)
             count = min(c.count for c in collector.channels.values())
             if count != last_count:
@@ -198,11 +219,13 @@ def run_graph(scene: Scene, progress: Callable[[float], None] | None = None, log
             if time.perf_counter() - last_progress > STALL_TIMEOUT:
                 collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")
                 break
+        interrupted = stop.is_set()
     except KeyboardInterrupt:
         interrupted = True
     finally:
-        if threading.current_thread() is threading.main_thread():
-            signal.signal(signal.SIGTERM, previous_term)
+        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
         for node in nodes:
             executor.remove_node(node)
             node.destroy_node()

@@ -17,22 +17,11 @@ from ..instruments.function_generator import ToneBurst as Burst
 from ..instruments.horn import HornDrive
 from ..physics.simulate import BLOCK_STEPS, tip_motion_block
 from ..validation import number, whole_number
-from .common import OK, WARN, GranchainNode, checked, clock_qos, latched_qos, spin_node, stream_qos
+from .common import OK, WARN, GranchainNode, checked, clock_qos, flag, latched_qos, spin_node, stream_qos
 from .convert import seconds, stamp, to_field
 from .function_generator import BURST_TOPIC
 
 TIP_TOPIC = "/horn/tip_motion"
-
-
-def _flag(key: str):  # noqa: ANN202
-    from ..errors import SceneError
-
-    def check(value: Any) -> bool:
-        if not isinstance(value, bool):
-            raise SceneError(key, value, "must be true or false")
-        return value
-
-    return check
 
 
 class HornNode(GranchainNode):
@@ -41,7 +30,7 @@ class HornNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("horn", **kwargs)
-        self.parameter("resonance", True, _flag("resonance"), "the horn_resonance effect")
+        self.parameter("resonance", True, flag("resonance"), "the horn_resonance effect")
         self.parameter("q_factor", 40.0, checked(number, "q_factor", "", 0.5, 1.0e9), "quality factor")
         self.parameter(
             "resonance_frequency",

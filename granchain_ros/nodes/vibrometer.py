@@ -17,7 +17,7 @@ from ..instruments.vibrometer import VibrometerChannel
 from ..physics.scene import VibrometerSettings
 from ..validation import number, whole_number
 from .chain import STATE_TOPIC
-from .common import ERROR, OK, GranchainNode, checked, spin_node, stream_qos
+from .common import ERROR, OK, GranchainNode, checked, flag, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 
 CHANNELS = ("input", "output")
@@ -36,7 +36,7 @@ class VibrometerNode(GranchainNode):
         super().__init__("vibrometer", **kwargs)
         self.parameter("sample_rate", 0.0, _non_negative("sample_rate", "Hz", 1.0e12), "0: the chain's output rate")
         self.parameter("bandwidth", 0.0, _non_negative("bandwidth", "Hz", 1.0e12), "analogue bandwidth; 0: none")
-        self.parameter("noise", False, self._check_flag("noise"), "add the noise floor")
+        self.parameter("noise", False, flag("noise"), "add the noise floor")
         self.parameter("noise_floor", 0.0, _non_negative("noise_floor", "m/s", 1.0e3), "rms noise [m/s]")
         self.parameter("seed", 0, checked(whole_number, "seed", 0, 2**63 - 1), "noise seed")
         self.parameter("range", 2.0, checked(number, "range", "m/s", 0.0, 1.0e4), "full scale +/- [m/s]")
@@ -49,15 +49,6 @@ class VibrometerNode(GranchainNode):
         self.gaps = 0
         self.create_subscription(ChainState, STATE_TOPIC, self._on_state, stream_qos())
         self.report(OK, "waiting for the chain")
-
-    @staticmethod
-    def _check_flag(key: str):  # noqa: ANN205
-        def check(value: Any) -> bool:
-            if not isinstance(value, bool):
-                raise SceneError(key, value, "must be true or false")
-            return value
-
-        return check
 
     def settings(self) -> VibrometerSettings:
         p = {name: self.get_parameter(name).value for name in self._checks}
