@@ -41,14 +41,17 @@ def smooth():
     ],
 )
 def test_convergence_order_on_a_smooth_case(smooth, method, settings, design):
+    """Order = -slope of log(error) against log(steps), for granchain's own integrators. (scipy's peers
+    report no step count, and their error-against-evaluations slopes on a 60 us run are dominated by
+    start-up; they are held to the reference by the next test instead.)"""
     scene, reference = smooth
-    errors, steps = [], []
+    errors, work = [], []
     for setting in settings:
         trial = with_solver(scene, method, setting)
         errors.append(rel_l2(simulate(trial), reference))
-        steps.append(trial.steps if method != "dopri5" else integrate(trial)[2].steps)
-    order = -np.polyfit(np.log(steps), np.log(errors), 1)[0]
-    assert order == pytest.approx(design, abs=0.3), (errors, steps)
+        work.append(trial.steps if method in ("verlet", "rk4") else integrate(trial)[2].steps)
+    order = -np.polyfit(np.log(work), np.log(errors), 1)[0]
+    assert order == pytest.approx(design, abs=0.3), (errors, work)
 
 
 @pytest.fixture(scope="module")

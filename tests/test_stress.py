@@ -164,3 +164,50 @@ def test_energy_over_ten_million_steps_without_damping(method, setting):
         assert f["energy_spread"] < 1e-5 and abs(f["drift"]) < 1e-6  # bounded, no secular drift
     else:
         assert abs(f["drift"]) < 1e-3
+
+
+@pytest.mark.parametrize("method", ["rk4", "dopri5", "scipy_dop853"])
+def test_nan_in_a_general_integrator_names_time_and_sphere(method, monkeypatch):
+    """A non-finite state from the other integrators: the message names time and sphere; the output before it stays."""
+    import granchain_ros.physics.integrators as integrators
+
+    real = integrators.integrate
+
+    def poisoned(scene, y0=None):
+        t, y, stats = real(scene, y0)
+        y = y.copy()
+        y[40:, 3] = np.nan  # sphere 4 goes bad at sample 40
+        return t, y, stats
+
+    monkeypatch.setattr(integrators, "integrate", poisoned)
+    scene = with_solver(
+        load_scene("paper-3", {"chain.spheres": 6, "duration": 2e-6}), method, 1e-9 if method == "rk4" else 1e-8
+    )
+    with pytest.raises(SimulationError, match=r"sample 40 \(t = 4e-07 s\), first at sphere 4") as failure:
+        simulate(scene)
+    assert len(failure.value.partial.t) == 40
+    kept = simulate(scene, keep_partial=True)
+    assert kept.error and len(kept.t) == 40 and np.isfinite(kept.v).all()
+
+
+SCIPY_METHODS = [m for m in ALL_METHODS if m[0].startswith("scipy_")]
+
+
+@pytest.mark.parametrize("method, setting", SCIPY_METHODS)
+def test_the_scipy_peers_pass_the_other_cases_too(method, setting):
+    """The cases above for scipy's integrators (one test per method: about 5 s each)."""
+    figures = {
+        "wall 0.5 GPa": stress.wall_stiffness(method, setting, 0.5e9),
+        "wall 400 GPa": stress.wall_stiffness(method, setting, 400e9),
+        "one sphere": stress.few_spheres(method, setting, 1),
+        "two spheres": stress.few_spheres(method, setting, 2),
+        "drive 2 MHz": stress.drive_frequency(method, setting, 2e6),
+        "drive 1 kHz": stress.drive_frequency(method, setting, 1e3),
+        "clatter": stress.clatter(method, setting),
+    }
+    for case, f in figures.items():
+        print(f"\n{method} {case}: {f}")
+        assert f["finite"], case
+        if "balance_error" in f:
+            assert f["balance_error"] < 5e-3, case
+    assert figures["clatter"]["contact_changes"] > 1500 and figures["clatter"]["energy_spread"] < 1e-3

@@ -126,7 +126,7 @@ def simulate(
         scene = choose_solver(scene).scene
     warnings = check_step(scene)
     if scene.method != "verlet":
-        result = _simulate_general(scene)
+        result = _simulate_general(scene, keep_partial)
         result.warnings = warnings + hertz_flags(scene, result.u, result.horn_u)
         return result
     blocks = []
@@ -154,15 +154,26 @@ def simulate(
     return SimulationResult(scene, out.t, out.u, out.v, out.force, out.horn_u, out.horn_v, interrupted, warnings, error)
 
 
-def _simulate_general(scene: Scene) -> SimulationResult:
+def _simulate_general(scene: Scene, keep_partial: bool = False) -> SimulationResult:
     """simulate() for the methods other than Verlet (they need the tip at any time, not in blocks)."""
     from .integrators import forces_on_grid, integrate
 
     t, y, _stats = integrate(scene)
     n = scene.spheres
-    if not np.isfinite(y).all():
-        bad = int(np.flatnonzero(~np.isfinite(y).all(axis=1))[0])
-        raise SimulationError(f"{scene.method} gave a non-finite state at t = {t[bad]:.6g} s")
+    error = None
+    finite = np.isfinite(y).all(axis=1)
+    if not finite.all():
+        bad = int(np.flatnonzero(~finite)[0])
+        row = y[bad]
+        sphere = int(np.flatnonzero(~(np.isfinite(row[:n]) & np.isfinite(row[n:])))[0]) + 1
+        error = (f"{scene.method} gave a non-finite state at output sample {bad} (t = {t[bad]:.9g} s), "
+                 f"first at sphere {sphere}; the output before it is kept")  # fmt: skip
+        t, y = t[:bad], y[:bad]
     horn_u, horn_v = horn_for_scene(scene).tip_motion(t)
     u, v = y[:, :n].copy(), y[:, n:].copy()
-    return SimulationResult(scene, t, u, v, forces_on_grid(scene, u, v, horn_u, horn_v), horn_u, horn_v)
+    result = SimulationResult(scene, t, u, v, forces_on_grid(scene, u, v, horn_u, horn_v), horn_u, horn_v)
+    if error is not None:
+        if not keep_partial:
+            raise SimulationError(error, partial=result)
+        result.error = error
+    return result
