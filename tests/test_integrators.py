@@ -7,7 +7,6 @@ from granchain_ros.analysis.energy import overlaps
 from granchain_ros.cli import main
 from granchain_ros.physics import chain_constants, load_scene, simulate
 from granchain_ros.physics.accuracy import STATED_ERRORS, choose_solver, reference_solution, with_solver
-from granchain_ros.physics.integrators import integrate
 
 
 def rel_l2(run, reference):
@@ -47,9 +46,9 @@ def test_convergence_order_on_a_smooth_case(smooth, method, settings, design):
     scene, reference = smooth
     errors, work = [], []
     for setting in settings:
-        trial = with_solver(scene, method, setting)
-        errors.append(rel_l2(simulate(trial), reference))
-        work.append(trial.steps if method in ("verlet", "rk4") else integrate(trial)[2].steps)
+        result = simulate(with_solver(scene, method, setting))
+        errors.append(rel_l2(result, reference))
+        work.append(result.steps)
     order = -np.polyfit(np.log(work), np.log(errors), 1)[0]
     assert order == pytest.approx(design, abs=0.3), (errors, work)
 

@@ -10,18 +10,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from granchain_ros import stress
-from granchain_ros.analysis.energy import energy_balance
 from granchain_ros.cli import main
 from granchain_ros.errors import SceneError, SimulationError
 from granchain_ros.physics import Block, ChainStepper, chain_constants, iter_blocks, load_scene, simulate
 from granchain_ros.physics.accuracy import with_solver
 from granchain_ros.physics.stability import step_limit
-from granchain_ros.stress import ALL_METHODS, FAST_METHODS
-
-
-def balance_error(scene, r):
-    b = energy_balance(r.t, r.u, r.v, r.horn_u, r.horn_v, chain_constants(scene))
-    return np.abs(b.residual).max() / abs(b.work[-1])
+from granchain_ros.stress import ALL_METHODS, FAST_METHODS, balance_error
 
 
 def run(scene, method, setting):

@@ -73,6 +73,7 @@ class ChainNode(GranchainNode):
         self.stepper = ChainStepper(self.scene)
         self._sequence = 0
         self._expected_tip = 0
+        self._rebuild = False  # parameters changed before the run: rebuild the scene at the first block
         self.done = False
         self._state_pub = self.create_publisher(ChainState, STATE_TOPIC, stream_qos())
         self._clock_pub = self.create_publisher(Clock, "/clock", clock_qos())
@@ -115,7 +116,7 @@ class ChainNode(GranchainNode):
         if self.done:
             return
         if not self.stepper.started:
-            if getattr(self, "_rebuild", False):
+            if self._rebuild:
                 self.scene = self._scene()
                 self.stepper = ChainStepper(self.scene)
             self.freeze("scene", "set", "scene_yaml")

@@ -108,14 +108,6 @@ class Measurement:
     energy_error: float  # max |work - energy change - dissipation| / work
 
 
-def steps_of(scene: Scene, result: SimulationResult) -> int:
-    from .integrators import integrate
-
-    if scene.method in ("verlet", "rk4"):
-        return scene.steps
-    return integrate(scene)[2].steps
-
-
 def measure(scene: Scene, reference: SimulationResult, repeats: int = 3) -> Measurement:
     """Run `scene` (warm-up, then the minimum of `repeats` when a run is shorter than a second)."""
     result = simulate(scene)
@@ -134,7 +126,7 @@ def measure(scene: Scene, reference: SimulationResult, repeats: int = 3) -> Meas
     return Measurement(
         method=scene.method,
         setting=setting,
-        steps=steps_of(scene, result),
+        steps=result.steps,
         wall_time=wall,
         cost=wall / scene.duration * 1e-3,
         errors=errors,

@@ -34,8 +34,6 @@ from .scene import Scene
 
 # Bisections locating a contact change on the step's continuous extension (2^-32 of the step).
 BISECTIONS = 32
-FIXED_STEP = ("verlet", "rk4")
-ADAPTIVE = ("dopri5", "scipy_dop853", "scipy_lsoda", "scipy_radau")
 
 
 @dataclass

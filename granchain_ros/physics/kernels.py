@@ -24,11 +24,6 @@ from numba import njit
 KERNEL_EFFECTS: tuple[str, ...] = ("contact_damping", "precompression")
 
 
-def kernel_flags(effects: frozenset[str]) -> tuple[bool, ...]:
-    """The kernel-relevant part of an effect set, in `KERNEL_EFFECTS` order."""
-    return tuple(e in effects for e in KERNEL_EFFECTS)
-
-
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def contact_forces(damping, precompression, u, v, a, horn_u, horn_v, k, d0, lam, dt_predict, out):  # noqa: ANN001, ANN201
     """Contact forces out[j] = F_j for the state (u, v, a) and the tip at (horn_u, horn_v).

@@ -32,6 +32,7 @@ class SimulationResult:
     interrupted: bool = False  # True when the run was stopped (Ctrl-C) before `scene.duration`
     warnings: list[str] = field(default_factory=list)  # near the step limit, beyond Hertz theory, ...
     error: str | None = None  # why the run stopped early (the arrays hold what came before)
+    steps: int = 0  # integration steps taken (adaptive methods: accepted steps; scipy's: evaluations)
 
     @property
     def output(self) -> np.ndarray:
@@ -133,8 +134,9 @@ def simulate(
     total = scene.steps
     interrupted = False
     error = None
+    stepper = ChainStepper(scene)
     try:
-        for block in iter_blocks(scene):
+        for block in iter_blocks(scene, stepper=stepper):
             blocks.append(block)
             if progress is not None:
                 last = block.first_step + (len(block) - 1) * scene.output_every if len(block) else 0
@@ -151,14 +153,16 @@ def simulate(
             blocks.append(exc.partial)
     out = Block.concatenate(blocks, scene.spheres)
     warnings += hertz_flags(scene, out.u, out.horn_u)
-    return SimulationResult(scene, out.t, out.u, out.v, out.force, out.horn_u, out.horn_v, interrupted, warnings, error)
+    return SimulationResult(
+        scene, out.t, out.u, out.v, out.force, out.horn_u, out.horn_v, interrupted, warnings, error, stepper.step
+    )
 
 
 def _simulate_general(scene: Scene, keep_partial: bool = False) -> SimulationResult:
     """simulate() for the methods other than Verlet (they need the tip at any time, not in blocks)."""
     from .integrators import forces_on_grid, integrate
 
-    t, y, _stats = integrate(scene)
+    t, y, stats = integrate(scene)
     n = scene.spheres
     error = None
     finite = np.isfinite(y).all(axis=1)
@@ -172,6 +176,7 @@ def _simulate_general(scene: Scene, keep_partial: bool = False) -> SimulationRes
     horn_u, horn_v = horn_for_scene(scene).tip_motion(t)
     u, v = y[:, :n].copy(), y[:, n:].copy()
     result = SimulationResult(scene, t, u, v, forces_on_grid(scene, u, v, horn_u, horn_v), horn_u, horn_v)
+    result.steps = stats.steps
     if error is not None:
         if not keep_partial:
             raise SimulationError(error, partial=result)
