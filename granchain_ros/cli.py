@@ -15,6 +15,7 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 import numpy as np  # noqa: E402
 
 from .errors import SceneError, SimulationError  # noqa: E402
+from .io.mcap_session import SessionError  # noqa: E402
 
 if TYPE_CHECKING:
     from .physics.scene import Scene
@@ -135,7 +136,11 @@ def cmd_run(args: argparse.Namespace) -> int:
             "solver.method", scene.method, "granchain run steps the chain node with verlet; use granchain simulate"
         )
     result = run_graph(
-        scene, progress=ProgressBar(f"running {scene.name}"), log_level="info" if args.verbose else "warn"
+        scene,
+        progress=ProgressBar(f"running {scene.name}"),
+        log_level="info" if args.verbose else "warn",
+        discoverable=args.discoverable,
+        record=args.record,
     )
     print(
         f"scene {scene.name}: node graph ran {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us of simulated time "
@@ -164,6 +169,22 @@ def cmd_run(args: argparse.Namespace) -> int:
     if result.interrupted:
         return 130
     return 1 if result.errors else 0
+
+
+def cmd_inspect(args: argparse.Namespace) -> int:
+    from .io.mcap_session import inspect_session
+
+    for line in inspect_session(args.session).lines():
+        print(line)
+    return 0
+
+
+def cmd_recover(args: argparse.Namespace) -> int:
+    from .io.mcap_session import recover
+
+    messages, channels = recover(args.source, args.target)
+    print(f"recovered {messages} messages on {channels} topics from {args.source} into {args.target}")
+    return 0
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -207,12 +228,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="FILE.npz", help="write the vibrometer channels t, input, output (SI units)")
     p.add_argument("--plot", metavar="FILE.png", help="write a waveform and spectrum figure")
     p.add_argument("--verbose", action="store_true", help="show the nodes' info messages")
+    p.add_argument("--record", metavar="SESSION.mcap", help="record every topic of the graph (rosbag2 MCAP)")
     p.add_argument(
         "--discoverable",
         action="store_true",
         help="let other processes on this machine see the graph (default: the graph is private to this run)",
     )
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("inspect", help="topics, types, counts, duration, gaps and scene of a session file")
+    p.add_argument("session", metavar="SESSION.mcap")
+    p.set_defaults(func=cmd_inspect)
+
+    p = sub.add_parser("recover", help="salvage every complete chunk of a damaged session file")
+    p.add_argument("source", metavar="IN.mcap")
+    p.add_argument("target", metavar="OUT.mcap")
+    p.set_defaults(func=cmd_recover)
 
     p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
     p.add_argument("what", choices=["throughput", "pipeline", "accuracy", "effects", "stress"])
@@ -238,6 +269,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SimulationError as exc:
         print(f"granchain: simulation stopped: {exc}", file=sys.stderr)
         return 1
+    except SessionError as exc:
+        print(f"granchain: session error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("granchain: interrupted", file=sys.stderr)
         return 130

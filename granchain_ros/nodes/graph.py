@@ -33,6 +33,7 @@ from .common import stream_qos
 from .convert import from_field, seconds
 from .function_generator import FunctionGeneratorNode
 from .horn import HornNode
+from .recorder import RecorderNode
 from .spectrum import SpectrumNode
 from .vibrometer import CHANNELS, VibrometerNode, channel_topic
 
@@ -160,13 +161,16 @@ def run_graph(
     progress: Callable[[float], None] | None = None,
     log_level: str = "warn",
     discoverable: bool = False,
+    record: str | None = None,
 ) -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
     Ctrl-C stops it cleanly; what arrived so far is returned with `interrupted` set. Unless
     `discoverable`, the graph's DDS participant discovers no other process
     (ROS_AUTOMATIC_DISCOVERY_RANGE=OFF for it), so two runs on one machine never mix their
-    streams; with `discoverable` it follows the environment (LOCALHOST by default).
+    streams; with `discoverable` it follows the environment (LOCALHOST by default). With
+    `record`, a recorder node writes every topic of the graph to that .mcap file, finished
+    however the run ends.
     """
     started = time.perf_counter()
     context = Context()
@@ -192,13 +196,18 @@ def run_graph(
     executor = SingleThreadedExecutor(context=context)
     interrupted = False
     try:
+        # The recorder first, so that it hears every message the others publish.
+        recorder = None
+        if record:
+            recorder = RecorderNode(context=context, parameter_overrides=[
+                Parameter("path", value=str(record)), Parameter("scene_yaml", value=scene.to_yaml())])  # fmt: skip
         collector = Collector(context=context)
         spectrum = SpectrumNode(context=context, parameter_overrides=params["spectrum"])
         vibrometer = VibrometerNode(context=context, parameter_overrides=params["vibrometer"])
         chain = ChainNode(context=context, parameter_overrides=params["chain"])
         horn = HornNode(context=context, parameter_overrides=params["horn"])
         generator = FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
-        nodes = [collector, spectrum, vibrometer, chain, horn, generator]
+        nodes = [collector, spectrum, vibrometer, chain, horn, generator] + ([recorder] if recorder else [])
         _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
         for node in nodes:
             executor.add_node(node)
@@ -220,6 +229,14 @@ def run_graph(
                 collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")
                 break
         interrupted = stop.is_set()
+        if recorder is not None and not interrupted:
+            # The recorder is served by the same executor: let it take what is still queued.
+            deadline = time.perf_counter() + 2.0
+            while time.perf_counter() < deadline and (
+                recorder.count("/vibrometer/output/velocity") < collector.channels["output"].next_sequence
+                or recorder.count("/spectrum/output") < len(collector.spectra)
+            ):
+                executor.spin_once(timeout_sec=0.05)
     except KeyboardInterrupt:
         interrupted = True
     finally:
