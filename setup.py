@@ -11,7 +11,7 @@ setup(
         ("share/ament_index/resource_index/packages", [f"resource/{package_name}"]),
         (f"share/{package_name}", ["package.xml"]),
     ],
-    install_requires=["numpy", "scipy", "numba", "PyYAML"],
+    install_requires=["numpy", "scipy", "numba", "PyYAML", "mcap", "pyuff"],
     python_requires=">=3.11",
     zip_safe=True,
     maintainer="granchain developers",
@@ -26,6 +26,9 @@ setup(
             "granchain-chain = granchain_ros.nodes.chain:main",
             "granchain-vibrometer = granchain_ros.nodes.vibrometer:main",
             "granchain-spectrum = granchain_ros.nodes.spectrum:main",
+            "granchain-recorder = granchain_ros.nodes.recorder:main",
+            "granchain-file-source = granchain_ros.nodes.sources:main_file_source",
+            "granchain-replay = granchain_ros.nodes.sources:main_replay",
         ],
     },
 )

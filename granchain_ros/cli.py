@@ -16,6 +16,7 @@ import numpy as np  # noqa: E402
 
 from .errors import SceneError, SimulationError  # noqa: E402
 from .io.mcap_session import SessionError  # noqa: E402
+from .io.vibrometer_files import ExportError  # noqa: E402
 
 if TYPE_CHECKING:
     from .physics.scene import Scene
@@ -131,7 +132,13 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.duration is not None:
         overrides["duration"] = args.duration
     scene = load_scene(args.scene, overrides)
-    if scene.method != "verlet":
+    source = None
+    if args.source:
+        kind, _, path = args.source.partition(":")
+        if kind not in ("file", "replay") or not path:
+            raise SceneError("--source", args.source, "must be file:PATH (a vibrometer export) or replay:SESSION.mcap")
+        source = (kind, path)
+    elif scene.method != "verlet":
         raise SceneError(
             "solver.method", scene.method, "granchain run steps the chain node with verlet; use granchain simulate"
         )
@@ -141,6 +148,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         log_level="info" if args.verbose else "warn",
         discoverable=args.discoverable,
         record=args.record,
+        source=source,
+        sensitivity=args.sensitivity,
     )
     print(
         f"scene {scene.name}: node graph ran {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us of simulated time "
@@ -158,6 +167,13 @@ def cmd_run(args: argparse.Namespace) -> int:
         )
         print(f"  impulse-train period             {s.impulse_period * 1e6:.2f} us")
     print(f"  sequence gaps                    {', '.join(f'{c} {g}' for c, g in result.gaps.items())}")
+    if args.record:
+        from .io.mcap_session import inspect_session
+
+        recorded = inspect_session(args.record)
+        counts = sum(c for _, c in recorded.topics.values())
+        print(f"  recorded                         {counts} messages on {len(recorded.topics)} topics to "
+              f"{args.record}, gaps {sum(recorded.gaps.values())}")  # fmt: skip
     for name, message in result.errors.items():
         print(f"  error from {name}: {message}")
     if args.out and len(result.t):
@@ -169,6 +185,44 @@ def cmd_run(args: argparse.Namespace) -> int:
     if result.interrupted:
         return 130
     return 1 if result.errors else 0
+
+
+def cmd_replay(args: argparse.Namespace) -> int:
+    from rclpy.parameter import Parameter
+
+    from .io.mcap_session import inspect_session
+    from .nodes.graph import play_source
+    from .nodes.sources import ReplayNode
+
+    stored = inspect_session(args.session)
+    params = [Parameter("path", value=args.session), Parameter("rate", value=float(args.rate)),
+              Parameter("loop", value=bool(args.loop))]  # fmt: skip
+    source, recorder, interrupted = play_source(
+        lambda ctx: ReplayNode(topics=args.topics, context=ctx, parameter_overrides=params),
+        record=args.record, scene_yaml=stored.scene,
+    )  # fmt: skip
+    print(f"replayed {source.published} messages from {args.session}{' (interrupted)' if interrupted else ''}")
+    if recorder is not None:
+        print(f"recorded {sum(t.count for t in recorder.writer.topics.values())} messages to {args.record}")
+    return 130 if interrupted else 0
+
+
+def cmd_ingest(args: argparse.Namespace) -> int:
+    from rclpy.parameter import Parameter
+
+    from .nodes.graph import play_source
+    from .nodes.sources import FileSourceNode
+
+    params = [Parameter("path", value=args.file), Parameter("sensitivity", value=float(args.sensitivity or 0.0)),
+              Parameter("channel", value=args.channel or "")]  # fmt: skip
+    source, recorder, interrupted = play_source(
+        lambda ctx: FileSourceNode(context=ctx, parameter_overrides=params), record=args.record
+    )
+    e = source.export
+    print(f"published {e.samples} samples at {e.sample_rate:g} Hz on {', '.join(e.channels)} from {args.file}")
+    if recorder is not None:
+        print(f"recorded to {args.record}")
+    return 130 if interrupted else 0
 
 
 def cmd_inspect(args: argparse.Namespace) -> int:
@@ -229,12 +283,31 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png", help="write a waveform and spectrum figure")
     p.add_argument("--verbose", action="store_true", help="show the nodes' info messages")
     p.add_argument("--record", metavar="SESSION.mcap", help="record every topic of the graph (rosbag2 MCAP)")
+    p.add_argument("--source", metavar="file:PATH|replay:SESSION.mcap",
+                   help="replace the virtual rig by a vibrometer export or a recorded session")  # fmt: skip
+    p.add_argument("--sensitivity", type=float, metavar="(m/s)/V", help="for --source file: a file of volts")
+
     p.add_argument(
         "--discoverable",
         action="store_true",
         help="let other processes on this machine see the graph (default: the graph is private to this run)",
     )
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("replay", help="republish a recorded session with its timing and /clock")
+    p.add_argument("session", metavar="SESSION.mcap")
+    p.add_argument("--rate", type=float, default=1.0, help="speed factor (0: as fast as readers take it)")
+    p.add_argument("--topics", nargs="+", help="topics to replay (default: all)")
+    p.add_argument("--loop", action="store_true", help="start again at the end")
+    p.add_argument("--record", metavar="NEW.mcap", help="record what is replayed (in this process)")
+    p.set_defaults(func=cmd_replay)
+
+    p = sub.add_parser("ingest", help="publish a vibrometer export as measured waveform blocks")
+    p.add_argument("file", metavar="FILE", help="CSV, UFF 58, WAV, NPZ or MAT")
+    p.add_argument("--channel", choices=["input", "output"], help="what a one-channel file is")
+    p.add_argument("--sensitivity", type=float, metavar="(m/s)/V", help="vibrometer sensitivity (files of volts)")
+    p.add_argument("--record", metavar="SESSION.mcap", help="record the published blocks (in this process)")
+    p.set_defaults(func=cmd_ingest)
 
     p = sub.add_parser("inspect", help="topics, types, counts, duration, gaps and scene of a session file")
     p.add_argument("session", metavar="SESSION.mcap")
@@ -269,8 +342,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SimulationError as exc:
         print(f"granchain: simulation stopped: {exc}", file=sys.stderr)
         return 1
-    except SessionError as exc:
-        print(f"granchain: session error: {exc}", file=sys.stderr)
+    except (SessionError, ExportError) as exc:
+        print(f"granchain: file error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("granchain: interrupted", file=sys.stderr)

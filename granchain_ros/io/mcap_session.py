@@ -372,3 +372,17 @@ def recover(source: str | Path, target: str | Path) -> tuple[int, int]:
     writer.finish()
     out.close()
     return kept, len(channel_ids)
+
+
+def iter_session_messages(
+    path: str | Path, topics: list[str] | None = None
+) -> Iterator[tuple[str, str, int, int, bytes]]:
+    """(topic, schema name, log time [ns], publish time [ns], serialized data) in log-time order."""
+    path = _open(path)
+    try:
+        with open(path, "rb") as f:
+            reader = make_reader(f)
+            for schema, channel, message in reader.iter_messages(topics=topics, log_time_order=True):
+                yield channel.topic, schema.name if schema else "", message.log_time, message.publish_time, message.data
+    except McapError as exc:
+        raise SessionError(f"{path}: is not a readable MCAP file ({exc}); try `granchain recover`") from None

@@ -34,6 +34,7 @@ from .convert import from_field, seconds
 from .function_generator import FunctionGeneratorNode
 from .horn import HornNode
 from .recorder import RecorderNode
+from .sources import FileSourceNode, ReplayNode
 from .spectrum import SpectrumNode
 from .vibrometer import CHANNELS, VibrometerNode, channel_topic
 
@@ -162,6 +163,8 @@ def run_graph(
     log_level: str = "warn",
     discoverable: bool = False,
     record: str | None = None,
+    source: tuple[str, str] | None = None,
+    sensitivity: float | None = None,
 ) -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
@@ -170,7 +173,9 @@ def run_graph(
     (ROS_AUTOMATIC_DISCOVERY_RANGE=OFF for it), so two runs on one machine never mix their
     streams; with `discoverable` it follows the environment (LOCALHOST by default). With
     `record`, a recorder node writes every topic of the graph to that .mcap file, finished
-    however the run ends.
+    however the run ends. `source` ("file", PATH) or ("replay", SESSION.mcap) replaces the
+    virtual rig (function generator, horn, chain, vibrometer) by a vibrometer export or a
+    recorded session on the same topics; the spectrum node, collector and recorder stay.
     """
     started = time.perf_counter()
     context = Context()
@@ -202,28 +207,61 @@ def run_graph(
             recorder = RecorderNode(context=context, parameter_overrides=[
                 Parameter("path", value=str(record)), Parameter("scene_yaml", value=scene.to_yaml())])  # fmt: skip
         collector = Collector(context=context)
-        spectrum = SpectrumNode(context=context, parameter_overrides=params["spectrum"])
-        vibrometer = VibrometerNode(context=context, parameter_overrides=params["vibrometer"])
-        chain = ChainNode(context=context, parameter_overrides=params["chain"])
-        horn = HornNode(context=context, parameter_overrides=params["horn"])
-        generator = FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
-        nodes = [collector, spectrum, vibrometer, chain, horn, generator] + ([recorder] if recorder else [])
+        spectrum_params = list(params["spectrum"])
+        generator = chain = None
+        if source is None:
+            expected, rate = vibrometer_samples(scene)
+            channels = list(CHANNELS)
+            rig = [
+                VibrometerNode(context=context, parameter_overrides=params["vibrometer"]),
+                ChainNode(context=context, parameter_overrides=params["chain"]),
+                HornNode(context=context, parameter_overrides=params["horn"]),
+                FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"]),
+            ]
+            chain, generator = rig[1], rig[3]
+        elif source[0] == "file":
+            node = FileSourceNode(context=context, parameter_overrides=[
+                Parameter("path", value=source[1]), Parameter("sensitivity", value=float(sensitivity or 0.0)),
+                Parameter("output_target", value=f"sphere_{scene.spheres}")])  # fmt: skip
+            expected, rate, channels, rig = (
+                node.export.samples,
+                node.export.sample_rate,
+                list(node.export.channels),
+                [node],
+            )
+        elif source[0] == "replay":
+            replay_params = [Parameter("path", value=source[1]), Parameter("rate", value=0.0)]
+            node = ReplayNode(
+                topics=[channel_topic(c) for c in CHANNELS], context=context, parameter_overrides=replay_params
+            )
+            channels = list(node.samples)
+            expected = min(node.samples.values())
+            rate = None
+            rig = [node]
+        else:
+            raise ValueError(f"unknown source {source[0]!r}: file or replay")
+        if rate is not None:
+            spectrum_params = [p for p in spectrum_params if p.name != "window"] + [
+                Parameter("window", value=expected / rate)
+            ]
+        spectrum = SpectrumNode(context=context, parameter_overrides=spectrum_params)
+        nodes = [collector, spectrum, *rig] + ([recorder] if recorder else [])
         _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
         for node in nodes:
             executor.add_node(node)
-        expected, _rate = vibrometer_samples(scene)
-        generator.fire(0.0)
+        if generator is not None:
+            generator.fire(0.0)
         last_progress, last_count = time.perf_counter(), -1
         while not stop.is_set():
             executor.spin_once(timeout_sec=0.05)
-            count = min(c.count for c in collector.channels.values())
+            count = min(collector.channels[c].count for c in channels)
             if count != last_count:
                 last_count, last_progress = count, time.perf_counter()
                 if progress is not None:
                     progress(min(1.0, count / expected))
             if count >= expected and collector.spectra:
                 break
-            if chain.done and chain.health[0] == DiagnosticStatus.ERROR:
+            if chain is not None and chain.done and chain.health[0] == DiagnosticStatus.ERROR:
                 break
             if time.perf_counter() - last_progress > STALL_TIMEOUT:
                 collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")
@@ -250,13 +288,14 @@ def run_graph(
         rclpy.try_shutdown(context=context)
     channels = collector.channels if nodes else {c: Channel() for c in CHANNELS}
     data = {c: np.concatenate(ch.chunks) if ch.chunks else np.zeros(0) for c, ch in channels.items()}
-    n = min(len(d) for d in data.values())
+    # A source with only an output channel (a one-column export) leaves `input` empty.
+    n = min(len(d) for d in data.values() if len(d)) if any(len(d) for d in data.values()) else 0
     first = channels["output"]
     t = (first.start or 0.0) + np.arange(n) / (first.sample_rate or 1.0)
     return RunResult(
         scene=scene,
         t=t,
-        input=data["input"][:n],
+        input=data["input"][:n] if len(data["input"]) else np.zeros(0),
         output=data["output"][:n],
         spectrum=collector.spectra[-1] if nodes and collector.spectra else None,
         gaps={c: ch.gaps for c, ch in channels.items()},
@@ -264,3 +303,55 @@ def run_graph(
         interrupted=interrupted,
         wall_time=time.perf_counter() - started,
     )
+
+
+def play_source(
+    node_factory: Callable[[Context], Node],
+    record: str | None = None,
+    scene_yaml: str = "",
+    discoverable: bool = True,
+    log_level: str = "warn",
+) -> tuple[Node, RecorderNode | None, bool]:
+    """Run one source node (a replay or a file source) until it is done or Ctrl-C; optionally record.
+
+    The source is discoverable by default: a replay or an ingested file is there to feed nodes
+    in other processes. Returns (source, recorder, interrupted).
+    """
+    context = Context()
+    saved_range = os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE")
+    if not discoverable:
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "OFF"
+    rclpy.init(context=context, args=["--ros-args", "--log-level", log_level],
+               signal_handler_options=SignalHandlerOptions.NO)  # fmt: skip
+    stop = threading.Event()
+    previous = {}
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            previous[sig] = signal.signal(sig, lambda signum, frame: stop.set())
+    executor = SingleThreadedExecutor(context=context)
+    nodes: list[Node] = []
+    recorder = None
+    try:
+        if record:
+            recorder = RecorderNode(context=context, parameter_overrides=[
+                Parameter("path", value=str(record)), Parameter("scene_yaml", value=scene_yaml)])  # fmt: skip
+            nodes.append(recorder)
+        source = node_factory(context)
+        nodes.append(source)
+        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
+        for node in nodes:
+            executor.add_node(node)
+        while not stop.is_set() and not source.done:
+            executor.spin_once(timeout_sec=0.01)
+        for _ in range(20):  # let the recorder take what is still queued
+            executor.spin_once(timeout_sec=0.01)
+    finally:
+        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+        for node in nodes:
+            executor.remove_node(node)
+            node.destroy_node()
+        executor.shutdown()
+        rclpy.try_shutdown(context=context)
+    return source, recorder, stop.is_set()
