@@ -6,6 +6,7 @@ import sys
 import numpy as np
 import pytest
 import rclpy
+from conftest import start_run
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
@@ -196,21 +197,9 @@ def test_run_command_writes_the_channels(tmp_path):
 
 def test_interrupted_run_stops_cleanly_and_keeps_what_arrived(tmp_path):
     import signal
-    import time
 
     out = tmp_path / "partial.npz"
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "granchain_ros.cli", "run", "paper-3", "--duration", "50e-3", "--out", str(out)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    deadline = time.time() + 60
-    first = proc.stderr.readline()  # the progress bar's first line: the graph is running
-    if not first.startswith("running paper-3"):
-        proc.kill()
-        pytest.fail(first + proc.stderr.read())
-    assert time.time() < deadline
+    proc = start_run("paper-3", "--duration", "50e-3", "--out", str(out))
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 130, stderr

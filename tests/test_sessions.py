@@ -1,13 +1,12 @@
 """Recording sessions to MCAP: rosbag2 layout, read back by an independent decoder, salvage after SIGKILL."""
 
 import signal
-import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 import yaml
+from conftest import start_run
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
@@ -67,16 +66,7 @@ def test_recorded_messages_read_back_with_an_independent_decoder(session):
 
 def test_a_killed_recording_is_salvaged_chunk_by_chunk(tmp_path):
     raw, fixed = tmp_path / "killed.mcap", tmp_path / "recovered.mcap"
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "granchain_ros.cli", "run", "paper-3", "--duration", "50e-3", "--record", str(raw)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    first = proc.stderr.readline()
-    if not first.startswith("running paper-3"):
-        proc.kill()
-        pytest.fail(first + proc.stderr.read())
+    proc = start_run("paper-3", "--duration", "50e-3", "--record", str(raw))
     time.sleep(1.0)
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=30)
@@ -108,16 +98,7 @@ def test_bad_session_files_are_named(tmp_path, capsys):
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_an_interrupted_recording_is_finished_cleanly(tmp_path, sig):
     path = tmp_path / "stopped.mcap"
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "granchain_ros.cli", "run", "paper-3", "--duration", "50e-3", "--record", str(path)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-    )
-    first = proc.stderr.readline()
-    if not first.startswith("running paper-3"):
-        proc.kill()
-        pytest.fail(first + proc.stderr.read())
+    proc = start_run("paper-3", "--duration", "50e-3", "--record", str(path))
     proc.send_signal(sig)
     proc.communicate(timeout=60)
     assert proc.returncode == 130

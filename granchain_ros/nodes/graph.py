@@ -13,7 +13,8 @@ import os
 import signal
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -157,6 +158,60 @@ def _restore_env(name: str, value: str | None) -> None:
         os.environ[name] = value
 
 
+class _RosSession:
+    """One private rclpy context with a single-threaded executor, its nodes and a stop flag."""
+
+    def __init__(self, context: Context, executor: SingleThreadedExecutor, stop: threading.Event) -> None:
+        self.context, self.executor, self.stop = context, executor, stop
+        self.nodes: list[Node] = []
+
+    def add(self, node: Node) -> Node:
+        self.nodes.append(node)
+        self.executor.add_node(node)
+        return node
+
+
+@contextmanager
+def _ros_session(discoverable: bool, log_level: str) -> Iterator[_RosSession]:
+    """A context for a graph in this process, torn down however the block ends.
+
+    Unless `discoverable`, its DDS participant discovers no other process
+    (ROS_AUTOMATIC_DISCOVERY_RANGE=OFF for it). rclpy installs no signal handlers: Ctrl-C and
+    SIGTERM only set `stop`, which the spin loops check, because an exception raised
+    asynchronously inside rclpy's C++ (taking a message) would surface as a RuntimeError.
+    """
+    context = Context()
+    saved_range = os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE")
+    if not discoverable:
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "OFF"
+    stop = threading.Event()
+    previous = {}
+    try:
+        rclpy.init(context=context, args=["--ros-args", "--log-level", log_level],
+                   signal_handler_options=SignalHandlerOptions.NO)  # fmt: skip
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                previous[sig] = signal.signal(sig, lambda signum, frame: stop.set())
+        session = _RosSession(context, SingleThreadedExecutor(context=context), stop)
+        try:
+            yield session
+        finally:
+            for node in session.nodes:
+                session.executor.remove_node(node)
+                node.destroy_node()
+            session.executor.shutdown()
+            rclpy.try_shutdown(context=context)
+    finally:
+        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
+def _recorder(context: Context, path: str, scene_yaml: str) -> RecorderNode:
+    return RecorderNode(context=context, parameter_overrides=[
+        Parameter("path", value=str(path)), Parameter("scene_yaml", value=scene_yaml)])  # fmt: skip
+
+
 def run_graph(
     scene: Scene,
     progress: Callable[[float], None] | None = None,
@@ -178,115 +233,72 @@ def run_graph(
     recorded session on the same topics; the spectrum node, collector and recorder stay.
     """
     started = time.perf_counter()
-    context = Context()
-    saved_range = os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE")
-    if not discoverable:
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "OFF"
-    # rclpy installs no signal handlers for this context: run_graph handles Ctrl-C and SIGTERM.
-    rclpy.init(
-        context=context,
-        args=["--ros-args", "--log-level", log_level],
-        signal_handler_options=SignalHandlerOptions.NO,
-    )
-    # Ctrl-C and SIGTERM only set a flag that the spin loop checks: an exception raised
-    # asynchronously inside rclpy's C++ (taking a message) would surface as a RuntimeError.
-    stop = threading.Event()
-    main_thread = threading.current_thread() is threading.main_thread()
-    previous = {}
-    if main_thread:
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            previous[sig] = signal.signal(sig, lambda signum, frame: stop.set())
     params = node_parameters(scene)
-    nodes: list[Node] = []
-    executor = SingleThreadedExecutor(context=context)
     interrupted = False
-    try:
-        # The recorder first, so that it hears every message the others publish.
-        recorder = None
-        if record:
-            recorder = RecorderNode(context=context, parameter_overrides=[
-                Parameter("path", value=str(record)), Parameter("scene_yaml", value=scene.to_yaml())])  # fmt: skip
-        collector = Collector(context=context)
-        spectrum_params = list(params["spectrum"])
-        generator = chain = None
-        if source is None:
-            expected, rate = vibrometer_samples(scene)
-            channels = list(CHANNELS)
-            rig = [
-                VibrometerNode(context=context, parameter_overrides=params["vibrometer"]),
-                ChainNode(context=context, parameter_overrides=params["chain"]),
-                HornNode(context=context, parameter_overrides=params["horn"]),
-                FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"]),
-            ]
-            chain, generator = rig[1], rig[3]
-        elif source[0] == "file":
-            node = FileSourceNode(context=context, parameter_overrides=[
-                Parameter("path", value=source[1]), Parameter("sensitivity", value=float(sensitivity or 0.0)),
-                Parameter("output_target", value=f"sphere_{scene.spheres}")])  # fmt: skip
-            expected, rate, channels, rig = (
-                node.export.samples,
-                node.export.sample_rate,
-                list(node.export.channels),
-                [node],
-            )
-        elif source[0] == "replay":
-            replay_params = [Parameter("path", value=source[1]), Parameter("rate", value=0.0)]
-            node = ReplayNode(
-                topics=[channel_topic(c) for c in CHANNELS], context=context, parameter_overrides=replay_params
-            )
-            channels = list(node.samples)
-            expected = min(node.samples.values())
-            rate = None
-            rig = [node]
-        else:
-            raise ValueError(f"unknown source {source[0]!r}: file or replay")
-        if rate is not None:
-            spectrum_params = [p for p in spectrum_params if p.name != "window"] + [
-                Parameter("window", value=expected / rate)
-            ]
-        spectrum = SpectrumNode(context=context, parameter_overrides=spectrum_params)
-        nodes = [collector, spectrum, *rig] + ([recorder] if recorder else [])
-        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
-        for node in nodes:
-            executor.add_node(node)
-        if generator is not None:
-            generator.fire(0.0)
-        last_progress, last_count = time.perf_counter(), -1
-        while not stop.is_set():
-            executor.spin_once(timeout_sec=0.05)
-            count = min(collector.channels[c].count for c in channels)
-            if count != last_count:
-                last_count, last_progress = count, time.perf_counter()
-                if progress is not None:
-                    progress(min(1.0, count / expected))
-            if count >= expected and collector.spectra:
-                break
-            if chain is not None and chain.done and chain.health[0] == DiagnosticStatus.ERROR:
-                break
-            if time.perf_counter() - last_progress > STALL_TIMEOUT:
-                collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")
-                break
-        interrupted = stop.is_set()
-        if recorder is not None and not interrupted:
-            # The recorder is served by the same executor: let it take what is still queued.
-            deadline = time.perf_counter() + 2.0
-            while time.perf_counter() < deadline and (
-                recorder.count("/vibrometer/output/velocity") < collector.channels["output"].next_sequence
-                or recorder.count("/spectrum/output") < len(collector.spectra)
-            ):
+    collector = None
+    with _ros_session(discoverable, log_level) as session:
+        context, executor = session.context, session.executor
+        try:
+            # The recorder first, so that it hears every message the others publish.
+            recorder = session.add(_recorder(context, record, scene.to_yaml())) if record else None
+            collector = session.add(Collector(context=context))
+            spectrum_params = list(params["spectrum"])
+            generator = chain = None
+            if source is None:
+                expected, rate = vibrometer_samples(scene)
+                channels = list(CHANNELS)
+                session.add(VibrometerNode(context=context, parameter_overrides=params["vibrometer"]))
+                chain = session.add(ChainNode(context=context, parameter_overrides=params["chain"]))
+                session.add(HornNode(context=context, parameter_overrides=params["horn"]))
+                generator = session.add(
+                    FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
+                )
+            elif source[0] == "file":
+                node = session.add(FileSourceNode(context=context, parameter_overrides=[
+                    Parameter("path", value=source[1]), Parameter("sensitivity", value=float(sensitivity or 0.0)),
+                    Parameter("output_target", value=f"sphere_{scene.spheres}")]))  # fmt: skip
+                expected, rate, channels = node.export.samples, node.export.sample_rate, list(node.export.channels)
+            elif source[0] == "replay":
+                replay_params = [Parameter("path", value=source[1]), Parameter("rate", value=0.0)]
+                node = session.add(ReplayNode(topics=[channel_topic(c) for c in CHANNELS], context=context,
+                                              parameter_overrides=replay_params))  # fmt: skip
+                channels, expected, rate = list(node.samples), min(node.samples.values()), None
+            else:
+                raise ValueError(f"unknown source {source[0]!r}: file or replay")
+            if rate is not None:
+                spectrum_params = [p for p in spectrum_params if p.name != "window"] + [
+                    Parameter("window", value=expected / rate)
+                ]
+            session.add(SpectrumNode(context=context, parameter_overrides=spectrum_params))
+            if generator is not None:
+                generator.fire(0.0)
+            last_progress, last_count = time.perf_counter(), -1
+            while not session.stop.is_set():
                 executor.spin_once(timeout_sec=0.05)
-    except KeyboardInterrupt:
-        interrupted = True
-    finally:
-        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-        for node in nodes:
-            executor.remove_node(node)
-            node.destroy_node()
-        executor.shutdown()
-        rclpy.try_shutdown(context=context)
-    channels = collector.channels if nodes else {c: Channel() for c in CHANNELS}
+                count = min(collector.channels[c].count for c in channels)
+                if count != last_count:
+                    last_count, last_progress = count, time.perf_counter()
+                    if progress is not None:
+                        progress(min(1.0, count / expected))
+                if count >= expected and collector.spectra:
+                    break
+                if chain is not None and chain.done and chain.health[0] == DiagnosticStatus.ERROR:
+                    break
+                if time.perf_counter() - last_progress > STALL_TIMEOUT:
+                    collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")
+                    break
+            interrupted = session.stop.is_set()
+            if recorder is not None and not interrupted:
+                # The recorder is served by the same executor: let it take what is still queued.
+                deadline = time.perf_counter() + 2.0
+                while time.perf_counter() < deadline and (
+                    recorder.count("/vibrometer/output/velocity") < collector.channels["output"].next_sequence
+                    or recorder.count("/spectrum/output") < len(collector.spectra)
+                ):
+                    executor.spin_once(timeout_sec=0.05)
+        except KeyboardInterrupt:
+            interrupted = True
+    channels = collector.channels if collector is not None else {c: Channel() for c in CHANNELS}
     data = {c: np.concatenate(ch.chunks) if ch.chunks else np.zeros(0) for c, ch in channels.items()}
     # A source with only an output channel (a one-column export) leaves `input` empty.
     n = min(len(d) for d in data.values() if len(d)) if any(len(d) for d in data.values()) else 0
@@ -297,9 +309,9 @@ def run_graph(
         t=t,
         input=data["input"][:n] if len(data["input"]) else np.zeros(0),
         output=data["output"][:n],
-        spectrum=collector.spectra[-1] if nodes and collector.spectra else None,
+        spectrum=collector.spectra[-1] if collector is not None and collector.spectra else None,
         gaps={c: ch.gaps for c, ch in channels.items()},
-        errors=dict(collector.errors) if nodes else {},
+        errors=dict(collector.errors) if collector is not None else {},
         interrupted=interrupted,
         wall_time=time.perf_counter() - started,
     )
@@ -317,41 +329,11 @@ def play_source(
     The source is discoverable by default: a replay or an ingested file is there to feed nodes
     in other processes. Returns (source, recorder, interrupted).
     """
-    context = Context()
-    saved_range = os.environ.get("ROS_AUTOMATIC_DISCOVERY_RANGE")
-    if not discoverable:
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "OFF"
-    rclpy.init(context=context, args=["--ros-args", "--log-level", log_level],
-               signal_handler_options=SignalHandlerOptions.NO)  # fmt: skip
-    stop = threading.Event()
-    previous = {}
-    if threading.current_thread() is threading.main_thread():
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            previous[sig] = signal.signal(sig, lambda signum, frame: stop.set())
-    executor = SingleThreadedExecutor(context=context)
-    nodes: list[Node] = []
-    recorder = None
-    try:
-        if record:
-            recorder = RecorderNode(context=context, parameter_overrides=[
-                Parameter("path", value=str(record)), Parameter("scene_yaml", value=scene_yaml)])  # fmt: skip
-            nodes.append(recorder)
-        source = node_factory(context)
-        nodes.append(source)
-        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
-        for node in nodes:
-            executor.add_node(node)
-        while not stop.is_set() and not source.done:
-            executor.spin_once(timeout_sec=0.01)
+    with _ros_session(discoverable, log_level) as session:
+        recorder = session.add(_recorder(session.context, record, scene_yaml)) if record else None
+        source = session.add(node_factory(session.context))
+        while not session.stop.is_set() and not source.done:
+            session.executor.spin_once(timeout_sec=0.01)
         for _ in range(20):  # let the recorder take what is still queued
-            executor.spin_once(timeout_sec=0.01)
-    finally:
-        _restore_env("ROS_AUTOMATIC_DISCOVERY_RANGE", saved_range)
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-        for node in nodes:
-            executor.remove_node(node)
-            node.destroy_node()
-        executor.shutdown()
-        rclpy.try_shutdown(context=context)
-    return source, recorder, stop.is_set()
+            session.executor.spin_once(timeout_sec=0.01)
+    return source, recorder, session.stop.is_set()
