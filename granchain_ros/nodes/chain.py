@@ -95,7 +95,7 @@ class ChainNode(GranchainNode):
     def _check_scene_name(self, value: Any) -> str:
         if not isinstance(value, str):
             raise SceneError("scene", value, "must be a built-in scene name or a YAML file path")
-        load_scene(value, dict(parse_override(o) for o in self._overrides()))
+        scene_from_parameters(value, self._overrides(), "")
         return value
 
     def _check_scene_yaml(self, value: Any) -> str:

@@ -262,7 +262,8 @@ def run_graph(
                 replay_params = [Parameter("path", value=source[1]), Parameter("rate", value=0.0)]
                 node = session.add(ReplayNode(topics=[channel_topic(c) for c in CHANNELS], context=context,
                                               parameter_overrides=replay_params))  # fmt: skip
-                channels, expected, rate = list(node.samples), min(node.samples.values()), None
+                samples = node.channel_samples()
+                channels, expected, rate = list(samples), min(samples.values()), None
             else:
                 raise ValueError(f"unknown source {source[0]!r}: file or replay")
             if rate is not None:

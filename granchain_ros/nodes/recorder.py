@@ -13,6 +13,7 @@ import importlib
 import time
 from typing import Any
 
+from rclpy.exceptions import ParameterUninitializedException
 from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
 
@@ -58,7 +59,7 @@ class RecorderNode(GranchainNode):
         self.parameter("scene_yaml", "", lambda v: v, "the scene to store in the file")
         try:
             topics = list(self.get_parameter("topics").value or GRAPH_TOPICS)
-        except Exception:  # uninitialized string array: record the whole graph
+        except ParameterUninitializedException:  # not given: record the whole graph
             topics = list(GRAPH_TOPICS)
         unknown = [t for t in topics if t not in GRAPH_TOPICS]
         if unknown:

@@ -111,12 +111,11 @@ class ReplayNode(GranchainNode):
         self._t0: float | None = None
         self.done = False
         self.published = 0
-        self.samples = self._count_samples()
         self.create_timer(0.001, self._tick, clock=RosClock(clock_type=ClockType.STEADY_TIME))
         self.report(OK, f"replaying {len(self._messages)} messages on {len(self._publishers_by_topic)} topics")
 
-    def _count_samples(self) -> dict[str, int]:
-        """Samples per vibrometer channel in the replayed messages."""
+    def channel_samples(self) -> dict[str, int]:
+        """Samples per vibrometer channel in the replayed messages (deserializes them: call when needed)."""
         from rclpy.serialization import deserialize_message
 
         counts: dict[str, int] = {}

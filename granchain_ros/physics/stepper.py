@@ -104,14 +104,23 @@ class ChainStepper:
         every = self.scene.output_every
         # Steps in (step, step+steps] that are multiples of `every`.
         count = (self.step + steps) // every - self.step // every
-        n = self.scene.spheres
         saved = (self.u.copy(), self.v.copy(), self.a.copy(), self.force.copy(), self.step)
-        out = (np.empty((count, n)), np.empty((count, n)), np.empty((count, n + 1)), np.empty(count), np.empty(count))
+        out = self._buffers(count)
         written = self._run(horn_u, horn_v, out)
         assert written == count
         if not (np.isfinite(self.u).all() and np.isfinite(self.v).all()):
             self._fail(saved, horn_u, horn_v)
         return self._block(steps, out)
+
+    def _buffers(self, count: int) -> tuple[np.ndarray, ...]:
+        """Output arrays (u, v, force, horn_u, horn_v) for `count` decimated samples."""
+        n = self.scene.spheres
+        return np.empty((count, n)), np.empty((count, n)), np.empty((count, n + 1)), np.empty(count), np.empty(count)
+
+    def _restore(self, saved: tuple) -> None:
+        """Put back a state saved as (u, v, a, force, step)."""
+        self.u[:], self.v[:], self.a[:], self.force[:] = saved[:4]
+        self.step = saved[4]
 
     def _run(self, horn_u: np.ndarray, horn_v: np.ndarray, out: tuple) -> int:
         """Take len(horn_u) steps with the kernel, writing the decimated output into `out`."""
@@ -132,23 +141,20 @@ class ChainStepper:
 
     def _fail(self, saved: tuple, horn_u: np.ndarray, horn_v: np.ndarray) -> None:
         """The block went non-finite: find the first bad step and sphere, keep the output before it."""
-        self.u[:], self.v[:], self.a[:], self.force[:], self.step = saved[0], saved[1], saved[2], saved[3], saved[4]
-        n, every = self.scene.spheres, self.scene.output_every
+        self._restore(saved)
+        every = self.scene.output_every
         bad_step, bad_sphere = len(horn_u), 0
         for s in range(len(horn_u)):
-            self._run(
-                horn_u[s : s + 1], horn_v[s : s + 1], tuple(np.empty((1,) + x) for x in ((n,), (n,), (n + 1,), (), ()))
-            )
+            self._run(horn_u[s : s + 1], horn_v[s : s + 1], self._buffers(1))
             # Positions are updated first within a step: a bad position points at the sphere it started in.
             bad_u, bad_v = ~np.isfinite(self.u), ~np.isfinite(self.v)
             if bad_u.any() or bad_v.any():
                 bad_step, bad_sphere = s, int(np.flatnonzero(bad_u if bad_u.any() else bad_v)[0])
                 break
         # Redo the good steps with output, so nothing computed before the failure is lost.
-        self.u[:], self.v[:], self.a[:], self.force[:], self.step = saved[0], saved[1], saved[2], saved[3], saved[4]
+        self._restore(saved)
         good = bad_step
-        count = (self.step + good) // every - self.step // every
-        out = (np.empty((count, n)), np.empty((count, n)), np.empty((count, n + 1)), np.empty(count), np.empty(count))
+        out = self._buffers((self.step + good) // every - self.step // every)
         self._run(horn_u[:good], horn_v[:good], out)
         partial = self._block(good, out)
         step = self.step + 1
