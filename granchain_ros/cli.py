@@ -15,6 +15,7 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 import numpy as np  # noqa: E402
 
 from .errors import SceneError, SimulationError  # noqa: E402
+from .instruments.visa import InstrumentError  # noqa: E402
 from .io.mcap_session import SessionError  # noqa: E402
 from .io.vibrometer_files import ExportError  # noqa: E402
 
@@ -132,13 +133,24 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.duration is not None:
         overrides["duration"] = args.duration
     scene = load_scene(args.scene, overrides)
+    lab = None
+    if args.instruments:
+        from .instruments.lab import load_lab
+
+        lab = load_lab(args.instruments)
+        if args.dry_run:
+            return _check_wiring(lab)
+    elif args.dry_run:
+        raise SceneError("--dry-run", True, "needs --instruments lab.yaml (it queries the instruments' identities)")
     source = None
     if args.source:
         kind, _, path = args.source.partition(":")
         if kind not in ("file", "replay") or not path:
             raise SceneError("--source", args.source, "must be file:PATH (a vibrometer export) or replay:SESSION.mcap")
         source = (kind, path)
-    elif scene.method != "verlet":
+        if lab is not None and lab.digitizer is not None:
+            raise SceneError("--source", args.source, "cannot be used with a digitizer in --instruments")
+    elif scene.method != "verlet" and not (lab is not None and lab.digitizer is not None):
         raise SceneError(
             "solver.method", scene.method, "granchain run steps the chain node with verlet; use granchain simulate"
         )
@@ -150,13 +162,15 @@ def cmd_run(args: argparse.Namespace) -> int:
         record=args.record,
         source=source,
         sensitivity=args.sensitivity,
+        instruments=lab,
     )
     print(
         f"scene {scene.name}: node graph ran {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us of simulated time "
         f"in {result.wall_time:.2f} s wall{' (interrupted)' if result.interrupted else ''}"
     )
-    if len(result.t):
+    if len(result.t) and len(result.input):
         print(f"  peak velocity, input (horn tip)   {np.max(np.abs(result.input)):.4f} m/s")
+    if len(result.t):
         print(f"  peak velocity, output (sphere {scene.spheres}) {np.max(result.output):.4f} m/s")
     s = result.spectrum
     if s is not None:
@@ -185,6 +199,18 @@ def cmd_run(args: argparse.Namespace) -> int:
     if result.interrupted:
         return 130
     return 1 if result.errors else 0
+
+
+def _check_wiring(lab: object) -> int:
+    """--dry-run: ask each real instrument for its identity (*IDN? only; nothing is set or fired)."""
+    from .instruments.rig import query_identities
+
+    rows = query_identities(lab)
+    for kind, address, answer in rows:
+        print(f"  {kind:<19} {address:<42} {answer}")
+    if not rows:
+        print("  no real instruments in this lab file (all simulated)")
+    return 1 if any(answer.startswith("FAULT") for _, _, answer in rows) else 0
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
@@ -286,6 +312,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--source", metavar="file:PATH|replay:SESSION.mcap",
                    help="replace the virtual rig by a vibrometer export or a recorded session")  # fmt: skip
     p.add_argument("--sensitivity", type=float, metavar="(m/s)/V", help="for --source file: a file of volts")
+    p.add_argument("--instruments", metavar="lab.yaml", help="run against the real instruments in this file")
+    p.add_argument("--dry-run", action="store_true", help="with --instruments: only query identities (*IDN?)")
 
     p.add_argument(
         "--discoverable",
@@ -345,6 +373,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (SessionError, ExportError) as exc:
         print(f"granchain: file error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except InstrumentError as exc:
+        print(f"granchain: instrument fault: {exc}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("granchain: interrupted", file=sys.stderr)
         return 130

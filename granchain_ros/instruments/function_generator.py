@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -40,3 +41,53 @@ class ToneBurst:
         on = (t >= 0.0) & (t < self.duration)
         w = self.angular_frequency
         return np.where(on, self.amplitude * w * np.cos(w * t), 0.0)
+
+
+class FunctionGenerator(Protocol):
+    """What the function_generator node needs of a generator, simulated or real.
+
+    `configure` checks the burst against the configured limits before anything is sent;
+    `output_off` puts the output in its safe state and never raises.
+    """
+
+    label: str
+
+    def identify(self) -> str: ...
+
+    def configure(self, burst: ToneBurst) -> None: ...
+
+    def trigger(self) -> None: ...
+
+    def output_off(self) -> bool: ...
+
+    def close(self) -> None: ...
+
+
+class SimulatedFunctionGenerator:
+    """The model: it holds the configured burst and counts triggers; the horn node turns it into motion."""
+
+    label = "simulated function generator"
+
+    def __init__(self) -> None:
+        self.burst: ToneBurst | None = None
+        self.triggers = 0
+        self.output_on = False
+
+    def identify(self) -> str:
+        return "granchain,simulated 33120A,0,model"
+
+    def configure(self, burst: ToneBurst) -> None:
+        self.burst = burst
+        self.output_on = True
+
+    def trigger(self) -> None:
+        if self.burst is None:
+            raise RuntimeError("trigger before configure")
+        self.triggers += 1
+
+    def output_off(self) -> bool:
+        self.output_on = False
+        return True
+
+    def close(self) -> None:
+        self.output_off()

@@ -1,4 +1,11 @@
-"""function_generator node: the tone-burst generator. Publishes the drive, fires on a service call."""
+"""function_generator node: the tone-burst generator. Publishes the drive, fires on a service call.
+
+`backend: sim` (default) is the model: the horn node turns the published burst into tip
+motion. `backend: visa` also drives a real generator (`resource`, `instrument_yaml`: the
+function_generator section of a lab.yaml): each fire configures it, checked against the
+configured limits before anything is sent, and triggers it. On a fault the output goes to
+its safe state, the node stays up and reports the fault on /diagnostics; on shutdown too.
+"""
 
 from __future__ import annotations
 
@@ -7,16 +14,27 @@ from typing import Any
 from granchain_msgs.msg import ToneBurst
 from granchain_msgs.srv import FireBurst
 
+from ..errors import SceneError
+from ..instruments.function_generator import FunctionGenerator, SimulatedFunctionGenerator
+from ..instruments.function_generator import ToneBurst as Burst
+from ..instruments.visa import InstrumentError
 from ..validation import number, whole_number
-from .common import OK, WARN, GranchainNode, checked, latched_qos, spin_node
+from .common import ERROR, OK, WARN, GranchainNode, checked, latched_qos, spin_node
 from .convert import stamp
 
 BURST_TOPIC = "/function_generator/burst"
 
 
+def _backend(value: Any) -> str:
+    if value not in ("sim", "visa"):
+        raise SceneError("backend", value, "must be sim (the model) or visa (a real generator)")
+    return value
+
+
 class FunctionGeneratorNode(GranchainNode):
     """Parameters: frequency [Hz], cycles, amplitude [m], repetition_period [s] (0: single burst),
-    bursts (count), fire_at [s] (simulated time of the first trigger; < 0: wait for ~/fire)."""
+    bursts (count), fire_at [s] (simulated time of the first trigger; < 0: wait for ~/fire),
+    backend (sim|visa), resource (VISA address; overrides the instrument_yaml's), instrument_yaml."""
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("function_generator", **kwargs)
@@ -41,9 +59,17 @@ class FunctionGeneratorNode(GranchainNode):
             checked(number, "fire_at", "s", -1.0, 10.0, low_open=False),
             "simulated time of the first trigger [s]; < 0: wait for ~/fire",
         )
+        backend = self.parameter("backend", "sim", _backend, "sim: the model; visa: a real generator")
+        self.parameter("resource", "", lambda v: str(v), "VISA address of the real generator")
+        self.parameter("instrument_yaml", "", lambda v: str(v), "function_generator section of lab.yaml")
+        self.freeze("backend", "resource", "instrument_yaml")
         self._burst_pub = self.create_publisher(ToneBurst, BURST_TOPIC, latched_qos())
         self.create_service(FireBurst, "/function_generator/fire", self._on_fire)
         self._fired = 0
+        self.fault: str | None = None
+        self.generator: FunctionGenerator | None = SimulatedFunctionGenerator() if backend == "sim" else None
+        if backend == "visa" and not self._connect():
+            return
         if fire_at >= 0.0:
             self.fire(fire_at)
         else:
@@ -51,6 +77,31 @@ class FunctionGeneratorNode(GranchainNode):
 
     def _value(self, name: str) -> Any:
         return self.get_parameter(name).value
+
+    def _connect(self) -> bool:
+        """Open the real generator named by the parameters; a fault is reported, not raised."""
+        from dataclasses import replace
+
+        from ..instruments.lab import generator_from_yaml
+        from ..instruments.rig import open_generator
+
+        config = generator_from_yaml(self._value("instrument_yaml"))
+        if self._value("resource"):
+            config = replace(config, address=self._value("resource"))
+        try:
+            self.generator = open_generator(config)
+        except InstrumentError as exc:
+            self._fail(str(exc))
+            return False
+        self.generator.output_off()
+        self.report(OK, f"{self.generator.label}: connected, output at 0 V")
+        return True
+
+    def _fail(self, message: str) -> None:
+        self.fault = message
+        if self.generator is not None:
+            self.generator.output_off()
+        self.report(ERROR, message)
 
     def fire(self, trigger_time: float) -> tuple[bool, str]:
         """Publish a burst schedule whose first trigger is at `trigger_time` [s] (simulated)."""
@@ -63,6 +114,20 @@ class FunctionGeneratorNode(GranchainNode):
             )
             self.report(WARN, f"refused to fire: {message}")
             return False, message
+        if count > 1 and not isinstance(self.generator, SimulatedFunctionGenerator):
+            message = f"bursts = {count}: the real generator fires one burst per trigger; call fire again"
+            self.report(WARN, f"refused to fire: {message}")
+            return False, message
+        if self.generator is None:
+            message = f"no generator: {self.fault}"
+            self.report(ERROR, message)
+            return False, message
+        try:
+            self.generator.configure(Burst(float(frequency), int(cycles), float(self._value("amplitude"))))
+            self.generator.trigger()
+        except InstrumentError as exc:
+            self._fail(str(exc))
+            return False, str(exc)
         msg = ToneBurst(
             burst_index=self._fired,
             frequency=float(frequency),
@@ -85,6 +150,12 @@ class FunctionGeneratorNode(GranchainNode):
         response.accepted, response.message = self.fire(trigger)
         response.trigger_time = stamp(trigger)
         return response
+
+    def destroy_node(self) -> None:
+        if self.generator is not None:
+            self.generator.close()  # the real one goes to its safe state first
+            self.generator = None
+        super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> int:

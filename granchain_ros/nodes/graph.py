@@ -27,6 +27,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
+from ..instruments.lab import LabConfig, section_yaml
 from ..physics.scene import Scene
 from ..physics.simulate import BLOCK_STEPS
 from .chain import ChainNode
@@ -220,6 +221,7 @@ def run_graph(
     record: str | None = None,
     source: tuple[str, str] | None = None,
     sensitivity: float | None = None,
+    instruments: LabConfig | None = None,
 ) -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
@@ -231,6 +233,10 @@ def run_graph(
     however the run ends. `source` ("file", PATH) or ("replay", SESSION.mcap) replaces the
     virtual rig (function generator, horn, chain, vibrometer) by a vibrometer export or a
     recorded session on the same topics; the spectrum node, collector and recorder stay.
+    `instruments` (a lab.yaml) puts real instruments behind the same nodes: its function
+    generator behind the function_generator node, its digitizer behind the vibrometer node
+    (which then replaces horn, chain and virtual vibrometer). A run stops at an instrument
+    fault; the fault is in `errors` and the recording keeps what arrived before it.
     """
     started = time.perf_counter()
     params = node_parameters(scene)
@@ -244,7 +250,25 @@ def run_graph(
             collector = session.add(Collector(context=context))
             spectrum_params = list(params["spectrum"])
             generator = chain = None
-            if source is None:
+            lab_fg = instruments.function_generator if instruments is not None else None
+            lab_dig = instruments.digitizer if instruments is not None else None
+            instrument_nodes: list = []
+            if lab_fg is not None:
+                params["function_generator"] += [Parameter("backend", value="visa"),
+                                                 Parameter("instrument_yaml", value=section_yaml(lab_fg))]  # fmt: skip
+            if lab_dig is not None:
+                if source is not None:
+                    raise ValueError("a digitizer in the lab file and a source cannot both feed the vibrometer topics")
+                vib = session.add(VibrometerNode(context=context, parameter_overrides=[
+                    Parameter("backend", value="visa"), Parameter("instrument_yaml", value=section_yaml(lab_dig)),
+                    Parameter("scene_yaml", value=scene.to_yaml()), Parameter("records", value=1),
+                    Parameter("output_target", value=f"sphere_{scene.spheres}")]))  # fmt: skip
+                instrument_nodes.append(vib)
+                expected, rate, channels = lab_dig.points, lab_dig.sample_rate, list(lab_dig.channels)
+                generator = session.add(
+                    FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
+                )
+            elif source is None:
                 expected, rate = vibrometer_samples(scene)
                 channels = list(CHANNELS)
                 session.add(VibrometerNode(context=context, parameter_overrides=params["vibrometer"]))
@@ -271,7 +295,9 @@ def run_graph(
                     Parameter("window", value=expected / rate)
                 ]
             session.add(SpectrumNode(context=context, parameter_overrides=spectrum_params))
-            if generator is not None:
+            if lab_fg is not None:
+                instrument_nodes.append(generator)
+            if generator is not None and generator.fault is None:
                 generator.fire(0.0)
             last_progress, last_count = time.perf_counter(), -1
             while not session.stop.is_set():
@@ -284,6 +310,14 @@ def run_graph(
                 if count >= expected and collector.spectra:
                     break
                 if chain is not None and chain.done and chain.health[0] == DiagnosticStatus.ERROR:
+                    break
+                faults = {n.get_name(): n.fault for n in instrument_nodes if n.fault is not None}
+                if faults:
+                    for name, fault in faults.items():
+                        collector.errors.setdefault(f"/{name}", fault)
+                    deadline = time.perf_counter() + 0.3  # let the recorder take the last health reports
+                    while time.perf_counter() < deadline:
+                        executor.spin_once(timeout_sec=0.01)
                     break
                 if time.perf_counter() - last_progress > STALL_TIMEOUT:
                     collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")

@@ -4,27 +4,48 @@ Instrument effects are opt-in through parameters; a parameter at 0 is an effect 
 sample_rate [Hz] (0: the chain's output rate), bandwidth [Hz], noise_floor [m/s rms] (with
 noise true), range [m/s] with bits. Publishes /vibrometer/input/velocity and
 /vibrometer/output/velocity as WaveformBlock messages.
+
+`backend: visa` measures instead: the vibrometer's analogue output is captured by the
+digitizer named in `instrument_yaml` (the digitizer section of a lab.yaml; `resource`
+overrides its address). The node arms a single acquisition at start and after each record,
+polls it, scales the record to velocity with each channel's sensitivity and publishes it on
+the same topics with source `measured`, stamped from the last burst's trigger time. A
+fault (timeout, corrupt block, no trigger) is reported on /diagnostics; the node stays up.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-from granchain_msgs.msg import ChainState, WaveformBlock
+from granchain_msgs.msg import ChainState, ToneBurst, WaveformBlock
+from rclpy.clock import Clock as RosClock
+from rclpy.clock import ClockType
+from rosgraph_msgs.msg import Clock
 
 from ..errors import SceneError
+from ..instruments.digitizer import Digitizer
 from ..instruments.vibrometer import VibrometerChannel
+from ..instruments.visa import InstrumentError
 from ..physics.scene import VibrometerSettings
 from ..validation import number, whole_number
 from .chain import STATE_TOPIC
-from .common import ERROR, OK, GranchainNode, checked, flag, spin_node, stream_qos
+from .common import ERROR, OK, GranchainNode, checked, clock_qos, flag, latched_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 
 CHANNELS = ("input", "output")
+BURST_TOPIC = "/function_generator/burst"
+#: Samples per published block of a measured record.
+MEASURED_BLOCK = 65536
 
 
 def channel_topic(channel: str) -> str:
     return f"/vibrometer/{channel}/velocity"
+
+
+def _backend(value: Any) -> str:
+    if value not in ("sim", "visa"):
+        raise SceneError("backend", value, "must be sim (the virtual vibrometer) or visa (a digitizer)")
+    return value
 
 
 def _non_negative(key: str, unit: str, high: float):  # noqa: ANN202
@@ -41,14 +62,107 @@ class VibrometerNode(GranchainNode):
         self.parameter("seed", 0, checked(whole_number, "seed", 0, 2**63 - 1), "noise seed")
         self.parameter("range", 2.0, checked(number, "range", "m/s", 0.0, 1.0e4), "full scale +/- [m/s]")
         self.parameter("bits", 0, checked(whole_number, "bits", 0, 32), "digitiser bits; 0: no quantisation")
+        backend = self.parameter("backend", "sim", _backend, "sim: the virtual vibrometer; visa: a digitizer")
+        self.parameter("resource", "", lambda v: str(v), "VISA address of the digitizer")
+        self.parameter("instrument_yaml", "", lambda v: str(v), "digitizer section of lab.yaml")
+        self.parameter("scene_yaml", "", lambda v: str(v), "scene for a simulated digitizer")
+        self.parameter("output_target", "last_sphere", lambda v: str(v), "target name of the output channel")
+        self.parameter("records", 0, checked(whole_number, "records", 0, 10**9), "records to take; 0: no end")
+        self.freeze("backend", "resource", "instrument_yaml", "scene_yaml")
         self._channels: dict[str, VibrometerChannel] = {}
         self._channel_pubs = {c: self.create_publisher(WaveformBlock, channel_topic(c), stream_qos()) for c in CHANNELS}
         self._sequence = dict.fromkeys(CHANNELS, 0)
         self._expected = 0
         self._blocks = 0
         self.gaps = 0
+        self.fault: str | None = None
+        self.digitizer: Digitizer | None = None
+        self.records = 0
+        if backend == "visa":
+            self._trigger_time = 0.0
+            self._clock_pub = self.create_publisher(Clock, "/clock", clock_qos())
+            self.create_subscription(ToneBurst, BURST_TOPIC, self._on_burst, latched_qos())
+            self._open_digitizer()
+            self.create_timer(0.01, self._poll, clock=RosClock(clock_type=ClockType.STEADY_TIME))
+            return
         self.create_subscription(ChainState, STATE_TOPIC, self._on_state, stream_qos())
         self.report(OK, "waiting for the chain")
+
+    # -- backend visa: a digitizer -----------------------------------------------------------
+    def _open_digitizer(self) -> None:
+        from dataclasses import replace
+
+        from ..instruments.lab import digitizer_from_yaml
+        from ..instruments.rig import open_digitizer
+        from ..physics.scene import scene_from_dict, yaml_load
+
+        config = digitizer_from_yaml(self.get_parameter("instrument_yaml").value)
+        if self.get_parameter("resource").value:
+            config = replace(config, address=self.get_parameter("resource").value)
+        scene_yaml = self.get_parameter("scene_yaml").value
+        scene = scene_from_dict(yaml_load(scene_yaml)) if scene_yaml else None
+        self.config = config
+        try:
+            self.digitizer = open_digitizer(config, scene)
+            self.digitizer.configure()
+            self.digitizer.arm()
+        except InstrumentError as exc:
+            self._fail(str(exc))
+            return
+        self.report(OK, f"{self.digitizer.label}: armed, waiting for the trigger")
+
+    def _fail(self, message: str) -> None:
+        self.fault = message
+        self.report(ERROR, message, records=self.records)
+
+    def _on_burst(self, msg: ToneBurst) -> None:
+        self._trigger_time = seconds(msg.header.stamp)
+
+    def _poll(self) -> None:
+        if self.digitizer is None or self.fault is not None:
+            return
+        try:
+            if not self.digitizer.acquisition_done():
+                return
+            traces = self.digitizer.fetch()
+        except InstrumentError as exc:
+            self._fail(str(exc))
+            return
+        targets = {"input": "horn_tip", "output": self.get_parameter("output_target").value}
+        end = self._trigger_time
+        for channel, trace in traces.items():
+            velocity = trace.velocity(self.config.channels[channel].sensitivity)
+            start = self._trigger_time + trace.start
+            for first in range(0, len(velocity), MEASURED_BLOCK):
+                out = WaveformBlock(sequence=self._sequence[channel], sample_rate=trace.sample_rate,
+                                    quantity="velocity", unit="m/s", source=WaveformBlock.SOURCE_MEASURED,
+                                    target=targets[channel],
+                                    samples=to_field(velocity[first : first + MEASURED_BLOCK]))  # fmt: skip
+                out.header.stamp = stamp(start + first / trace.sample_rate)
+                self._channel_pubs[channel].publish(out)
+                self._sequence[channel] += 1
+            end = max(end, start + len(velocity) / trace.sample_rate)
+        self._clock_pub.publish(Clock(clock=stamp(end)))
+        self.records += 1
+        if self.records == self.get_parameter("records").value:
+            self.report(OK, f"{self.digitizer.label}: record {self.records} published; done", records=self.records)
+            self.digitizer.close()
+            self.digitizer = None
+            return
+        try:
+            self.digitizer.arm()  # ready for the next burst
+        except InstrumentError as exc:
+            self._fail(str(exc))
+            return
+        self.report(OK, f"{self.digitizer.label}: record {self.records} published, armed again", records=self.records)
+
+    def destroy_node(self) -> None:
+        if self.digitizer is not None:
+            self.digitizer.close()
+            self.digitizer = None
+        super().destroy_node()
+
+    # -- backend sim: the virtual vibrometer ---------------------------------------------------
 
     def settings(self) -> VibrometerSettings:
         p = {name: self.get_parameter(name).value for name in self._checks}
