@@ -11,7 +11,7 @@ setup(
         ("share/ament_index/resource_index/packages", [f"resource/{package_name}"]),
         (f"share/{package_name}", ["package.xml"]),
     ],
-    install_requires=["numpy", "scipy", "numba", "PyYAML", "mcap", "pyuff", "pyvisa"],
+    install_requires=["numpy", "scipy", "numba", "PyYAML", "mcap", "pyuff", "pyvisa", "rerun-sdk"],
     python_requires=">=3.11",
     zip_safe=True,
     maintainer="granchain developers",
@@ -29,6 +29,7 @@ setup(
             "granchain-recorder = granchain_ros.nodes.recorder:main",
             "granchain-file-source = granchain_ros.nodes.sources:main_file_source",
             "granchain-replay = granchain_ros.nodes.sources:main_replay",
+            "granchain-visualiser = granchain_ros.nodes.visualiser:main",
         ],
     },
 )

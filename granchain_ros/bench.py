@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
+import tempfile
 import time
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import numpy as np
 from numba import njit
@@ -126,8 +128,8 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
     scene = load_scene(scene_name, overrides)
     extra = [f"--set=duration={duration!r}"] if duration else []
 
-    def command(*args: str) -> Callable[[], None]:
-        argv = [sys.executable, "-m", "granchain_ros.cli", *args, scene_name, *extra]
+    def command(name: str, *options: str) -> Callable[[], None]:
+        argv = [sys.executable, "-m", "granchain_ros.cli", name, scene_name, *extra, *options]
         return lambda: subprocess.run(argv, check=True, capture_output=True)
 
     def run_simulate() -> None:
@@ -153,6 +155,29 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
     print(f"{'':12s} {'simulate [s]':>13s} {'run [s]':>9s} {'run/simulate':>13s}")
     for label, row in rows.items():
         print(f"{label:12s} {row['simulate_s']:>13.3f} {row['run_s']:>9.3f} {row['ratio']:>13.2f}")
+
+    # The cost of the Rerun views (--rerun FILE.rrd) against the same graph without them, side by side.
+    with tempfile.TemporaryDirectory() as folder:
+        rrd = str(Path(folder) / "bench.rrd")
+
+        def run_viewed() -> None:
+            result = run_graph(scene, rerun={"rrd": rrd})
+            if result.errors:
+                raise RuntimeError(f"the graph reported {result.errors}")
+
+        cost = {}
+        for label, plain, viewed in (
+            ("commands", command("run"), command("run", f"--rerun={rrd}")),
+            ("in-process", run_nodes, run_viewed),
+        ):
+            plain()
+            viewed()
+            plain_s, viewed_s = _min_time(plain, repeats), _min_time(viewed, repeats)
+            cost[label] = {"run_s": plain_s, "rerun_s": viewed_s, "ratio": viewed_s / plain_s}
+    print(f"{'':12s} {'run [s]':>13s} {'--rerun [s]':>11s} {'rerun/run':>10s}  (aim <= 1.3)")
+    for label, row in cost.items():
+        print(f"{label:12s} {row['run_s']:>13.3f} {row['rerun_s']:>11.3f} {row['ratio']:>10.2f}")
+    rows["rerun"] = cost
     return rows
 
 

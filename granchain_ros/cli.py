@@ -163,6 +163,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         source=source,
         sensitivity=args.sensitivity,
         instruments=lab,
+        rerun=_rerun_parameters(args),
     )
     print(
         f"scene {scene.name}: node graph ran {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us of simulated time "
@@ -199,6 +200,14 @@ def cmd_run(args: argparse.Namespace) -> int:
     if result.interrupted:
         return 130
     return 1 if result.errors else 0
+
+
+def _rerun_parameters(args: argparse.Namespace) -> dict | None:
+    """The visualiser's parameters from --rerun FILE.rrd, --rerun-spawn, --rerun-connect URL (None: no viewer)."""
+    if not (args.rerun or args.rerun_spawn or args.rerun_connect):
+        return None
+    return {"rrd": args.rerun or "", "spawn": bool(args.rerun_spawn), "connect": args.rerun_connect or "",
+            "exaggeration": float(args.exaggeration)}  # fmt: skip
 
 
 def _check_wiring(lab: object) -> int:
@@ -259,6 +268,31 @@ def cmd_inspect(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_view(args: argparse.Namespace) -> int:
+    from .nodes.visualiser import view_session
+
+    views = view_session(args.session, args.out, args.exaggeration)
+    shown = ", ".join(f"{entity} {count}" for entity, count in views.counts.items())
+    print(f"wrote {args.out} from {args.session}: {shown}")
+    return 0
+
+
+def cmd_figures(args: argparse.Namespace) -> int:
+    from .viz.figures import scene_data, write_figures
+
+    if args.source.endswith(".mcap"):
+        from .nodes.visualiser import session_data
+
+        data = session_data(args.source)
+    else:
+        from .physics import load_scene
+
+        data = scene_data(load_scene(args.source, _overrides(args.set)))
+    for path in write_figures(data, args.out):
+        print(f"wrote {path}")
+    return 0
+
+
 def cmd_recover(args: argparse.Namespace) -> int:
     from .io.mcap_session import recover
 
@@ -314,6 +348,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sensitivity", type=float, metavar="(m/s)/V", help="for --source file: a file of volts")
     p.add_argument("--instruments", metavar="lab.yaml", help="run against the real instruments in this file")
     p.add_argument("--dry-run", action="store_true", help="with --instruments: only query identities (*IDN?)")
+    p.add_argument("--rerun", metavar="FILE.rrd", help="log waveforms, spectra and the chain for the Rerun viewer")
+    p.add_argument("--rerun-spawn", action="store_true", help="open a local Rerun viewer (when installed)")
+    p.add_argument("--rerun-connect", metavar="URL", help="stream to a running Rerun viewer")
+    p.add_argument("--exaggeration", type=float, default=50.0, help="displacement factor in the 3-D chain view")
 
     p.add_argument(
         "--discoverable",
@@ -321,6 +359,18 @@ def build_parser() -> argparse.ArgumentParser:
         help="let other processes on this machine see the graph (default: the graph is private to this run)",
     )
     p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("view", help="turn a recorded session into Rerun views (.rrd)")
+    p.add_argument("session", metavar="SESSION.mcap")
+    p.add_argument("--out", required=True, metavar="SESSION.rrd")
+    p.add_argument("--exaggeration", type=float, default=50.0, help="displacement factor in the 3-D chain view")
+    p.set_defaults(func=cmd_view)
+
+    p = sub.add_parser("figures", help="static PNG figures of a scene (simulated) or a session")
+    p.add_argument("source", metavar="SCENE|SESSION.mcap")
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a scene key")
+    p.set_defaults(func=cmd_figures)
 
     p = sub.add_parser("replay", help="republish a recorded session with its timing and /clock")
     p.add_argument("session", metavar="SESSION.mcap")

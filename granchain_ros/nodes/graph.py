@@ -39,6 +39,7 @@ from .recorder import RecorderNode
 from .sources import FileSourceNode, ReplayNode
 from .spectrum import SpectrumNode
 from .vibrometer import CHANNELS, VibrometerNode, channel_topic
+from .visualiser import SPECTRUM_TOPIC, VisualiserNode
 
 #: Wall-clock seconds the graph may go without progress before `run_graph` gives up.
 STALL_TIMEOUT = 30.0
@@ -222,6 +223,7 @@ def run_graph(
     source: tuple[str, str] | None = None,
     sensitivity: float | None = None,
     instruments: LabConfig | None = None,
+    rerun: dict | None = None,
 ) -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
@@ -237,6 +239,7 @@ def run_graph(
     generator behind the function_generator node, its digitizer behind the vibrometer node
     (which then replaces horn, chain and virtual vibrometer). A run stops at an instrument
     fault; the fault is in `errors` and the recording keeps what arrived before it.
+    `rerun` (visualiser parameters: rrd, spawn, connect, exaggeration) adds the visualiser node.
     """
     started = time.perf_counter()
     params = node_parameters(scene)
@@ -248,6 +251,11 @@ def run_graph(
             # The recorder first, so that it hears every message the others publish.
             recorder = session.add(_recorder(context, record, scene.to_yaml())) if record else None
             collector = session.add(Collector(context=context))
+            viewer = None
+            if rerun:
+                viewer = session.add(VisualiserNode(context=context, parameter_overrides=[
+                    Parameter(k, value=v) for k, v in rerun.items()]))  # fmt: skip
+                viewer.describe(scene.name, scene.spheres)
             spectrum_params = list(params["spectrum"])
             generator = chain = None
             lab_fg = instruments.function_generator if instruments is not None else None
@@ -323,14 +331,17 @@ def run_graph(
                     collector.errors.setdefault("run", f"no progress for {STALL_TIMEOUT:.0f} s; stopping")
                     break
             interrupted = session.stop.is_set()
-            if recorder is not None and not interrupted:
-                # The recorder is served by the same executor: let it take what is still queued.
+            if not interrupted:
+                # Recorder and visualiser are served by the same executor: let them take what is still queued.
+                output, spectra = collector.channels["output"].next_sequence, len(collector.spectra)
+                counts = [node.count for node in (recorder, viewer) if node is not None]
                 deadline = time.perf_counter() + 2.0
-                while time.perf_counter() < deadline and (
-                    recorder.count("/vibrometer/output/velocity") < collector.channels["output"].next_sequence
-                    or recorder.count("/spectrum/output") < len(collector.spectra)
+                while time.perf_counter() < deadline and any(
+                    count(channel_topic("output")) < output or count(SPECTRUM_TOPIC) < spectra for count in counts
                 ):
                     executor.spin_once(timeout_sec=0.05)
+            if viewer is not None:
+                viewer.drain()
         except KeyboardInterrupt:
             interrupted = True
     channels = collector.channels if collector is not None else {c: Channel() for c in CHANNELS}

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 
@@ -11,6 +13,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..analysis.spectrum import amplitude_spectrum, spectral_lines  # noqa: E402
+
+if TYPE_CHECKING:
+    from ..physics.scene import Scene
 
 
 def waveform_and_spectrum(
@@ -46,3 +51,103 @@ def waveform_and_spectrum(
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+@dataclass
+class RunData:
+    """What the figures show: the vibrometer channels and, when there is one, the chain's state."""
+
+    title: str
+    t: np.ndarray  # s
+    input: np.ndarray  # m/s (may be empty: a one-channel measurement)
+    output: np.ndarray  # m/s
+    drive_frequency: float | None = None  # Hz
+    chain_t: np.ndarray | None = None  # s
+    displacement: np.ndarray | None = None  # m, T x N
+    velocity: np.ndarray | None = None  # m/s, T x N
+    force: np.ndarray | None = None  # N, T x N+1
+    radius: float | None = None  # m
+
+    @property
+    def sample_rate(self) -> float:
+        return 1.0 / (self.t[1] - self.t[0])
+
+
+def scene_data(scene: Scene) -> RunData:
+    """Simulate `scene` (the virtual vibrometer's input and output, and the chain)."""
+    from ..physics.simulate import simulate
+
+    r = simulate(scene)
+    return RunData(scene.name, r.t, r.horn_v, r.output, scene.drive.frequency, r.t, r.u, r.v, r.force, scene.radius)
+
+
+def _save(fig: Any, path: Path) -> Path:
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def write_figures(data: RunData, out: str | Path) -> list[Path]:
+    """PNG figures of the Rerun views: fig2_waveforms, fig3_spectrum, spectrogram, and with a chain
+    fig9_velocities, fig11_displacements, chain_forces (space-time map of contact forces)."""
+    from scipy.signal import spectrogram
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    us = data.t * 1e6
+    fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
+    if len(data.input):
+        ax.plot(us, data.input, color="0.65", lw=0.8, label="input (horn tip)")
+    ax.plot(us, data.output, color="k", lw=0.9, label="output (last sphere)")
+    ax.set(xlabel="time [us]", ylabel="velocity [m/s]", title=f"{data.title}: input and output velocity")
+    ax.legend(loc="upper right")
+    written.append(_save(fig, out / "fig2_waveforms.png"))
+
+    spectrum = amplitude_spectrum(data.output, data.sample_rate)
+    lines = spectral_lines(spectrum)
+    fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
+    keep = spectrum.frequencies <= 500e3
+    ax.plot(spectrum.frequencies[keep] / 1e3, spectrum.amplitudes[keep] * 1e3, color="k", lw=0.9)
+    ax.plot(lines.frequencies / 1e3, lines.amplitudes * 1e3, "v", color="tab:red", ms=5, label="spectral lines")
+    if data.drive_frequency:
+        for k in (1, 2, 3, 4):
+            ax.axvline(data.drive_frequency / k / 1e3, color="tab:blue", lw=0.6, ls=":")
+    ax.set(xlabel="frequency [kHz] (dotted: f, f/2, f/3, f/4)", ylabel="amplitude [mm/s]",
+           title=f"{data.title}: output spectrum, lowest line {lines.lowest / 1e3:.2f} kHz")  # fmt: skip
+    ax.legend(loc="upper right")
+    written.append(_save(fig, out / "fig3_spectrum.png"))
+
+    factor = max(1, int(round(data.sample_rate / 2.0e6)))
+    usable = len(data.output) // factor * factor
+    x = data.output[:usable].reshape(-1, factor).mean(axis=1)
+    nperseg = min(256, len(x))
+    f, ts, power = spectrogram(x, fs=data.sample_rate / factor, nperseg=nperseg, noverlap=nperseg * 7 // 8,
+                               scaling="spectrum")  # fmt: skip
+    keep = f <= 400e3
+    fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
+    mesh = ax.pcolormesh((data.t[0] + ts) * 1e6, f[keep] / 1e3, 10 * np.log10(np.maximum(power[keep], 1e-16)),
+                         shading="auto", cmap="viridis")  # fmt: skip
+    fig.colorbar(mesh, ax=ax, label="dB re 1 m/s")
+    ax.set(xlabel="time [us]", ylabel="frequency [kHz]", title=f"{data.title}: output spectrogram")
+    written.append(_save(fig, out / "spectrogram.png"))
+
+    if data.displacement is not None and data.velocity is not None:
+        n = data.displacement.shape[1]
+        for name, values, unit, scale in (("fig9_velocities", data.velocity, "m/s", 1.0),
+                                          ("fig11_displacements", data.displacement, "um", 1e6)):  # fmt: skip
+            fig, axes = plt.subplots(n, 1, figsize=(9, 1.2 + 0.9 * n), sharex=True, constrained_layout=True)
+            for i, ax in enumerate(np.atleast_1d(axes)):
+                ax.plot(data.chain_t * 1e6, values[:, i] * scale, color="k", lw=0.8)
+                ax.set_ylabel(f"{i + 1} [{unit}]")
+            np.atleast_1d(axes)[-1].set_xlabel("time [us]")
+            np.atleast_1d(axes)[0].set_title(f"{data.title}: {name.split('_')[1]} of spheres 1 (top) to {n}")
+            written.append(_save(fig, out / f"{name}.png"))
+        if data.force is not None:
+            fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
+            mesh = ax.pcolormesh(data.chain_t * 1e6, np.arange(data.force.shape[1]), data.force.T, shading="nearest",
+                                 cmap="viridis")  # fmt: skip
+            fig.colorbar(mesh, ax=ax, label="contact force [N] (0: open)")
+            ax.set(xlabel="time [us]", ylabel="contact (0: horn, N: wall)", title=f"{data.title}: contact forces")
+            written.append(_save(fig, out / "chain_forces.png"))
+    return written

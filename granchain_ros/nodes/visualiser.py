@@ -1,0 +1,190 @@
+"""visualiser node: the vibrometer channels, the output spectrum and the chain state, into Rerun.
+
+Parameters: rrd (file to write; the default sink, no viewer needed), spawn (open a local
+viewer), connect (URL of a running viewer, e.g. rerun+http://127.0.0.1:9876/proxy),
+exaggeration (factor on displacements in the 3-D chain). `log_message` turns one message
+into views; `granchain view` feeds a recorded session through the same function.
+
+The callbacks only queue the messages; one worker thread logs them, so logging overlaps the
+chain kernel (which releases the GIL) instead of holding up the executor.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from typing import Any
+
+from granchain_msgs.msg import ChainState, Spectrum, WaveformBlock
+
+from ..errors import SceneError
+from ..validation import number
+from ..viz.rerun_views import DEFAULT_EXAGGERATION, RunViews, open_recording
+from .chain import STATE_TOPIC
+from .common import OK, WARN, GranchainNode, checked, flag, spin_node, stream_qos
+from .convert import from_field, seconds
+from .vibrometer import CHANNELS, channel_topic
+
+SPECTRUM_TOPIC = "/spectrum/output"
+#: What the visualiser shows: topic -> message type.
+VIEWED_TOPICS = {channel_topic(c): WaveformBlock for c in CHANNELS} | {
+    SPECTRUM_TOPIC: Spectrum,
+    STATE_TOPIC: ChainState,
+}
+
+
+def spectrum_summary(msg: Spectrum) -> str:
+    order = f"f/{msg.locking_order}" if msg.locking_order else "not locked to f/k"
+    return (f"{msg.source} {msg.target}: lowest line {msg.lowest_line / 1e3:.2f} kHz ({order}), "
+            f"impulse period {msg.impulse_period * 1e6:.2f} us, window {msg.window_duration * 1e6:.1f} us")  # fmt: skip
+
+
+def log_message(views: RunViews, topic: str, msg: Any) -> None:
+    """Log one message of a viewed topic."""
+    if isinstance(msg, WaveformBlock):
+        channel = topic.split("/")[2]
+        views.waveform(channel, seconds(msg.header.stamp), msg.sample_rate, from_field(msg.samples))
+    elif isinstance(msg, Spectrum):
+        end = seconds(msg.header.stamp) + (msg.samples - 1) / msg.sample_rate  # the window's last sample
+        views.spectrum(end, from_field(msg.frequencies), from_field(msg.amplitudes), from_field(msg.line_frequencies),
+                       from_field(msg.line_amplitudes), spectrum_summary(msg))  # fmt: skip
+    elif isinstance(msg, ChainState):
+        n, k = msg.spheres, msg.samples
+        views.chain(seconds(msg.header.stamp), msg.sample_rate, msg.radius,
+                    from_field(msg.displacement).reshape(k, n), from_field(msg.velocity).reshape(k, n),
+                    from_field(msg.contact_force).reshape(k, n + 1))  # fmt: skip
+
+
+class VisualiserNode(GranchainNode):
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("visualiser", **kwargs)
+        rrd = self.parameter("rrd", "", lambda v: str(v), "the .rrd file to write")
+        spawn = self.parameter("spawn", False, flag("spawn"), "open a local Rerun viewer")
+        connect = self.parameter("connect", "", lambda v: str(v), "URL of a running Rerun viewer")
+        check = checked(number, "exaggeration", "", 0.0, 1e6)
+        factor = self.parameter("exaggeration", DEFAULT_EXAGGERATION, check, "displacement factor in 3-D")
+        if not (rrd or spawn or connect):
+            raise SceneError("visualiser.rrd", rrd, "give a file (rrd), spawn or connect")
+        self.freeze("rrd", "spawn", "connect", "exaggeration")
+        self.recording = open_recording(rrd or None, spawn=spawn, connect=connect or None)
+        self.views = RunViews(self.recording, factor)
+        self.received: dict[str, int] = dict.fromkeys(VIEWED_TOPICS, 0)  # queued for logging
+        self.logged = 0
+        self._queue: queue.Queue = queue.Queue()
+        self._worker = threading.Thread(target=self._log_queued, name="rerun-logger", daemon=True)
+        self._worker.start()
+        for topic, kind in VIEWED_TOPICS.items():
+            self.create_subscription(kind, topic, self._receiver(topic), stream_qos(8 if kind is Spectrum else 16))
+        self.report(OK, f"logging to {rrd or connect or 'a spawned viewer'}")
+
+    def _receiver(self, topic: str):  # noqa: ANN202
+        def receive(msg: Any) -> None:
+            self.received[topic] += 1
+            self._queue.put((topic, msg))
+
+        return receive
+
+    def _log_queued(self) -> None:
+        while True:
+            item = self._queue.get()
+            try:
+                if item is None:
+                    return
+                topic, msg = item
+                log_message(self.views, topic, msg)
+                self.logged += 1
+            except Exception as exc:  # noqa: BLE001 - a view that fails must not stop the others
+                self.report(WARN, f"could not log a message of {topic}: {exc}")
+            finally:
+                self._queue.task_done()
+
+    def drain(self) -> None:
+        """Wait until every message received so far is logged."""
+        self._queue.join()
+
+    def count(self, topic: str) -> int:
+        """Messages of `topic` received so far (`drain` waits until they are logged)."""
+        return self.received.get(topic, 0)
+
+    def describe(self, scene_name: str, spheres: int) -> None:
+        self.views.describe(scene_name, spheres)
+
+    def destroy_node(self) -> None:
+        recording = getattr(self, "recording", None)  # absent when the parameters were refused
+        if recording is not None:
+            self._queue.put(None)  # log what is queued, then stop the worker
+            self._worker.join()
+            recording.flush()
+            recording.disconnect()  # finishes the .rrd file
+        super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> int:
+    return spin_node(VisualiserNode, args)
+
+
+def _session_messages(path: str) -> Any:
+    """(topic, message) of the viewed topics of a session, in log-time order."""
+    from rclpy.serialization import deserialize_message
+
+    from ..io.mcap_session import iter_session_messages
+
+    for topic, _type, _log, _pub, data in iter_session_messages(path, list(VIEWED_TOPICS)):
+        yield topic, deserialize_message(data, VIEWED_TOPICS[topic])
+
+
+def view_session(path: str, out: str, exaggeration: float = DEFAULT_EXAGGERATION) -> RunViews:
+    """Turn a recorded (or replayed) session into the visualiser's views in `out` (.rrd), through `log_message`."""
+    from ..io.mcap_session import inspect_session
+    from ..physics.scene import scene_from_dict, yaml_load
+
+    summary = inspect_session(path)
+    recording = open_recording(out)
+    views = RunViews(recording, exaggeration)
+    if summary.scene:
+        scene = scene_from_dict(yaml_load(summary.scene))
+        views.describe(scene.name, scene.spheres, [f"from session {path}"])
+    for topic, msg in _session_messages(path):
+        log_message(views, topic, msg)
+    recording.flush()
+    recording.disconnect()
+    return views
+
+
+def session_data(path: str) -> Any:
+    """The figures' `RunData` from a session: its vibrometer channels and chain states."""
+    import numpy as np
+
+    from ..io.mcap_session import inspect_session
+    from ..physics.scene import scene_from_dict, yaml_load
+    from ..viz.figures import RunData
+
+    summary = inspect_session(path)
+    scene = scene_from_dict(yaml_load(summary.scene)) if summary.scene else None
+    blocks: dict[str, list] = {"input": [], "output": [], "chain": []}
+    start, rate, chain_start, chain_rate = None, None, None, None
+    for topic, msg in _session_messages(path):
+        if isinstance(msg, WaveformBlock):
+            channel = topic.split("/")[2]
+            blocks[channel].append(from_field(msg.samples).copy())
+            if channel == "output" and start is None:
+                start, rate = seconds(msg.header.stamp), msg.sample_rate
+        elif isinstance(msg, ChainState):
+            n, k = msg.spheres, msg.samples
+            blocks["chain"].append((from_field(msg.displacement).reshape(k, n).copy(),
+                                    from_field(msg.velocity).reshape(k, n).copy(),
+                                    from_field(msg.contact_force).reshape(k, n + 1).copy(), msg.radius))  # fmt: skip
+            if chain_start is None:
+                chain_start, chain_rate = seconds(msg.header.stamp), msg.sample_rate
+    if not blocks["output"]:
+        raise SceneError("session", path, "holds no /vibrometer/output/velocity blocks to draw")
+    output = np.concatenate(blocks["output"])
+    inp = np.concatenate(blocks["input"]) if blocks["input"] else np.zeros(0)
+    n = min(len(output), len(inp)) if len(inp) else len(output)
+    data = RunData(title=scene.name if scene else str(path), t=start + np.arange(n) / rate, input=inp[:n],
+                   output=output[:n], drive_frequency=scene.drive.frequency if scene else None)  # fmt: skip
+    if blocks["chain"]:
+        u, v, f = (np.concatenate([b[i] for b in blocks["chain"]]) for i in range(3))
+        data.chain_t = chain_start + np.arange(len(u)) / chain_rate
+        data.displacement, data.velocity, data.force, data.radius = u, v, f, blocks["chain"][0][3]
+    return data
