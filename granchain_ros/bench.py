@@ -302,3 +302,49 @@ def effects(scene_name: str, repeats: int = 5) -> list[dict]:
         label = " + ".join(row["effects"]) or "(none)"
         print(f"  {label:34s} {row['ns_per_step']:7.2f} ns/step  ({row['ns_per_step'] / plain:.2f}x the bare kernel)")
     return rows
+
+
+def sweep_throughput(scene_name: str = "paper-6", count: int = 16, duration: float = 200e-6, repeats: int = 3) -> dict:
+    """Scenes per second of a sweep's work (integrate + metrics) one scene at a time (`simulate`) against
+    the batch kernel, in one numba call, on one thread and on every thread; all in this run, after a warm-up."""
+    import numba
+
+    from .physics.batch import simulate_batch
+    from .physics.simulate import simulate
+    from .sweep import _metrics
+
+    amplitudes = np.geomspace(0.3e-6, 2.0e-6, count)
+    scenes = [
+        load_scene(scene_name, {"duration": duration, "horn.drive.amplitude": float(a), "chain.spheres": 3 + i % 8})
+        for i, a in enumerate(amplitudes)
+    ]
+    threads = numba.config.NUMBA_NUM_THREADS
+
+    def one_at_a_time() -> None:
+        for scene in scenes:
+            r = simulate(scene)
+            _metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
+
+    def batch(n_threads: int) -> Callable[[], None]:
+        def run() -> None:
+            numba.set_num_threads(n_threads)
+            for scene, r in zip(scenes, simulate_batch(scenes), strict=True):
+                _metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+
+        return run
+
+    paths = {"one at a time (simulate)": one_at_a_time, "batch kernel, 1 thread": batch(1),
+             f"batch kernel, {threads} threads": batch(threads)}  # fmt: skip
+    rows = {}
+    for label, fn in paths.items():
+        fn()  # warm-up (compilation, caches)
+        rows[label] = count / _min_time(fn, repeats)
+    numba.set_num_threads(threads)
+    base = rows["one at a time (simulate)"]
+    print(
+        f"{count} scenes of {scene_name} (3-10 spheres, {duration * 1e6:.0f} us each); min of {repeats} after a warm-up"
+    )
+    print(f"{'':28s} {'scenes/s':>9s} {'x one at a time':>16s}")
+    for label, rate in rows.items():
+        print(f"{label:28s} {rate:>9.2f} {rate / base:>16.2f}")
+    return rows

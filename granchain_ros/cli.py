@@ -7,6 +7,7 @@ import os
 import sys
 import time
 from collections.abc import Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 # DDS traffic stays on this machine unless the user has said otherwise.
@@ -293,6 +294,24 @@ def cmd_figures(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from .sweep import load_sweep, run_sweep
+
+    sweep = load_sweep(args.sweep)
+    out = args.out or str(Path(args.sweep).with_suffix(".parquet"))
+    bar = ProgressBar(f"sweep {Path(args.sweep).name}", delay=0.0)
+    report = run_sweep(sweep, out, scheduler=args.scheduler, workers=args.workers,
+                       progress=lambda done, total: bar(done / total if total else 1.0))  # fmt: skip
+    print(f"sweep {args.sweep}: {len(sweep.rows)} rows, {report.skipped} already done, {report.ran} run "
+          f"({report.failed} failed) in {report.wall_time:.1f} s -> {out}")  # fmt: skip
+    for row in report.rows:
+        if row["status"] != "ok":
+            print(f"  failed {row['row_id']}: {row['error']}")
+    if report.interrupted:
+        return 130
+    return 1 if report.failed else 0
+
+
 def cmd_recover(args: argparse.Namespace) -> int:
     from .io.mcap_session import recover
 
@@ -318,6 +337,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from .stress import table
 
         table(hard=args.hard)
+    elif args.what == "sweep":
+        bench.sweep_throughput(args.scene, repeats=args.repeats)
     return 0
 
 
@@ -360,6 +381,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(func=cmd_run)
 
+    p = sub.add_parser("sweep", help="run a sweep of scenes on Dask, results in Parquet")
+    p.add_argument("sweep", metavar="SWEEP.yaml")
+    p.add_argument("--out", metavar="RESULTS.parquet", help="default: SWEEP.parquet beside the sweep file")
+    p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
+    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    p.set_defaults(func=cmd_sweep)
+
     p = sub.add_parser("view", help="turn a recorded session into Rerun views (.rrd)")
     p.add_argument("session", metavar="SESSION.mcap")
     p.add_argument("--out", required=True, metavar="SESSION.rrd")
@@ -397,7 +425,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_recover)
 
     p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
-    p.add_argument("what", choices=["throughput", "pipeline", "accuracy", "effects", "stress"])
+    p.add_argument("what", choices=["throughput", "pipeline", "accuracy", "effects", "stress", "sweep"])
     p.add_argument("--hard", action="store_true", help="stress: include the long cases")
     p.add_argument("scene_arg", nargs="?", metavar="SCENE", help="scene (accuracy, effects, pipeline)")
     p.add_argument("--methods", nargs="+", help="integrators for the accuracy benchmark (default: all)")

@@ -162,6 +162,14 @@ def load_scene(path_or_name: str | Path, overrides: Mapping[str, Any] | None = N
 
     `overrides` maps dotted keys to values, for example ``{"chain.spheres": 7}``.
     """
+    data = scene_source(path_or_name)
+    for key, value in (overrides or {}).items():
+        set_dotted(data, key, value)
+    return scene_from_dict(data)
+
+
+def scene_source(path_or_name: str | Path) -> dict[str, Any]:
+    """The scene's keys as written (a built-in by name, or a YAML file), not yet checked; `name` filled in."""
     name = str(path_or_name)
     if name in builtin_scenes():
         text = (resources.files("granchain_ros") / "scenes" / f"{name}.yaml").read_text()
@@ -176,9 +184,7 @@ def load_scene(path_or_name: str | Path, overrides: Mapping[str, Any] | None = N
         default_name = path.stem
     data = _read_yaml(text, "scene")
     data.setdefault("name", default_name)
-    for key, value in (overrides or {}).items():
-        set_dotted(data, key, value)
-    return scene_from_dict(data)
+    return data
 
 
 def set_dotted(data: dict[str, Any], key: str, value: Any) -> None:

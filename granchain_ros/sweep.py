@@ -1,0 +1,346 @@
+"""Sweeps: many scenes from one base scene, run on Dask, one Parquet row per scene.
+
+A sweep file names a base scene and the scene keys to vary, as a Cartesian `grid` or an
+explicit `list` of rows:
+
+    scene: paper-6                     # built-in name or a scene YAML (relative to the sweep file)
+    grid:
+      chain.spheres: [2, 3, 4, 5]
+      horn.drive.amplitude: {log: [0.05e-6, 3.0e-6, 12]}    # or {linear: [start, stop, count]}
+    set: {duration: 400.0e-6}          # fixed overrides for every row (optional)
+    batch: 8                           # scenes per task (optional)
+
+Rows are checked up front (a bad row is recorded as failed with the reason, the others
+run). Verlet scenes run in batches through the batch kernel (`physics.batch`), others one
+at a time through `simulate`. Tasks go to a Dask LocalCluster on this machine (loopback
+only) or to a scheduler the user names. The Parquet file is rewritten (atomically) as rows
+finish, so an interrupted sweep keeps what finished; a rerun skips the rows already `ok`.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import os
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .errors import SceneError
+from .physics.scene import Scene, scene_from_dict, scene_source, set_dotted, yaml_load
+
+#: Columns every row has, besides the swept keys.
+METRICS = (
+    "status", "error", "spheres", "drive_frequency", "tip_amplitude", "locking_order", "spectral_order",
+    "impulse_order", "lowest_line", "impulse_period", "peak_input_velocity", "peak_first_velocity",
+    "peak_output_velocity", "solver", "seconds",
+)  # fmt: skip
+
+
+@dataclass
+class Sweep:
+    """The problem of a sweep: a base scene (its keys as written) and one override mapping per row."""
+
+    base: dict[str, Any]
+    rows: list[dict[str, Any]]
+    keys: list[str]  # the swept keys, in order
+    batch: int = 8
+    path: str = ""
+    fixed: dict[str, Any] = field(default_factory=dict)
+
+
+def _values(spec: Any, key: str) -> list:
+    """The values of one grid axis: a list, a single value, {linear: [a, b, n]} or {log: [a, b, n]}."""
+    if isinstance(spec, dict):
+        if len(spec) != 1 or next(iter(spec)) not in ("linear", "log"):
+            raise SceneError(f"grid.{key}", spec, "must be a list, a value, {linear: [a, b, n]} or {log: [a, b, n]}")
+        kind, args = next(iter(spec.items()))
+        if not (isinstance(args, list) and len(args) == 3 and isinstance(args[2], int) and args[2] >= 1):
+            raise SceneError(f"grid.{key}.{kind}", args, "must be [start, stop, count] with a whole count >= 1")
+        start, stop, count = float(args[0]), float(args[1]), args[2]
+        if kind == "log":
+            if start <= 0 or stop <= 0:
+                raise SceneError(f"grid.{key}.log", args, "needs start and stop > 0")
+            return [float(v) for v in np.geomspace(start, stop, count)]
+        return [float(v) for v in np.linspace(start, stop, count)]
+    if isinstance(spec, list):
+        if not spec:
+            raise SceneError(f"grid.{key}", spec, "must hold at least one value")
+        return list(spec)
+    return [spec]
+
+
+def parse_sweep(data: Any, path: str = "") -> Sweep:
+    """A checked `Sweep` from parsed YAML (every row's scene is checked too, in `check_rows`)."""
+    if not isinstance(data, dict):
+        raise SceneError("sweep", data, "must be a mapping with scene and grid or list")
+    for key in data:
+        if key not in ("scene", "grid", "list", "set", "batch"):
+            raise SceneError(key, data[key], "unknown key; known keys: scene, grid, list, set, batch")
+    if "scene" not in data:
+        raise SceneError("scene", None, "must name the base scene (built-in name or YAML file)")
+    name = str(data["scene"])
+    if path and not Path(name).is_absolute() and (Path(path).parent / name).is_file():
+        name = str(Path(path).parent / name)
+    base = scene_source(name)
+    fixed = data.get("set") or {}
+    if not isinstance(fixed, dict):
+        raise SceneError("set", fixed, "must map scene keys to values")
+    if ("grid" in data) == ("list" in data):
+        raise SceneError("grid", data.get("grid"), "give exactly one of grid (Cartesian) or list (explicit rows)")
+    if "grid" in data:
+        grid = data["grid"]
+        if not isinstance(grid, dict) or not grid:
+            raise SceneError("grid", grid, "must map scene keys to their values")
+        keys = list(grid)
+        axes = [_values(grid[k], k) for k in keys]
+        rows = [dict(zip(keys, combo, strict=True)) for combo in _product(axes)]
+    else:
+        rows = data["list"]
+        if not isinstance(rows, list) or not rows or not all(isinstance(r, dict) for r in rows):
+            raise SceneError("list", rows, "must be a list of mappings of scene keys to values")
+        keys = list(dict.fromkeys(k for r in rows for k in r))
+    batch = data.get("batch", 8)
+    if isinstance(batch, bool) or not isinstance(batch, int) or not 1 <= batch <= 10_000:
+        raise SceneError("batch", batch, "must be a whole number from 1 to 10000")
+    return Sweep(base=base, rows=[dict(r) for r in rows], keys=keys, batch=batch, path=path, fixed=dict(fixed))
+
+
+def _product(axes: list[list]) -> Iterable[tuple]:
+    import itertools
+
+    return itertools.product(*axes)
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    try:
+        text = Path(path).read_text()
+    except OSError as exc:
+        raise SceneError("sweep", str(path), f"cannot read: {exc.strerror}") from None
+    try:
+        data = yaml_load(text)
+    except Exception as exc:  # noqa: BLE001 - any YAML error is the user's file
+        raise SceneError("sweep", str(path), f"not valid YAML: {exc}") from None
+    return parse_sweep(data, str(path))
+
+
+def row_id(overrides: dict[str, Any]) -> str:
+    """A stable id of a row's overrides (what resuming matches on)."""
+    text = json.dumps(overrides, sort_keys=True, default=float)
+    return hashlib.sha1(text.encode()).hexdigest()[:16]  # noqa: S324 - an id, not security
+
+
+def scene_for_row(base: dict[str, Any], overrides: dict[str, Any]) -> Scene:
+    """The checked scene of one row: the base scene's keys with the row's overrides."""
+    data = copy.deepcopy(base)
+    for key, value in overrides.items():
+        set_dotted(data, key, value)
+    return scene_from_dict(data)
+
+
+# -- one task ---------------------------------------------------------------------------------
+def _metrics(scene: Scene, rate: float, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray) -> dict:
+    from .analysis.periodicity import impulse_order, spectral_order
+    from .analysis.spectrum import amplitude_spectrum, impulse_period, spectral_lines
+
+    f = scene.drive.frequency
+    lines = spectral_lines(amplitude_spectrum(output, rate))
+    k_spec, k_imp = spectral_order(output, rate, f), impulse_order(output, rate, f)
+    return {
+        "spheres": scene.spheres,
+        "drive_frequency": f,
+        "tip_amplitude": scene.drive.amplitude,
+        "locking_order": k_spec if k_spec is not None and k_spec == k_imp else None,
+        "spectral_order": k_spec,
+        "impulse_order": k_imp,
+        "lowest_line": lines.lowest,
+        "impulse_period": impulse_period(output, rate),
+        "peak_input_velocity": float(np.max(np.abs(horn_v))),
+        "peak_first_velocity": float(np.max(first_v)),
+        "peak_output_velocity": float(np.max(output)),
+    }
+
+
+def _row(rid: str, overrides: dict, status: str, error: str = "", **values: Any) -> dict:
+    row = {"row_id": rid, **overrides, **dict.fromkeys(METRICS)}
+    row.update(status=status, error=error, **values)
+    return row
+
+
+def run_rows(base: dict[str, Any], rows: list[tuple[str, dict]], numba_threads: int = 1) -> list[dict]:
+    """One task: run `rows` ((row id, overrides) pairs) and return their result rows. Never raises for a row."""
+    import numba
+
+    from .errors import SimulationError
+    from .physics.batch import simulate_batch
+    from .physics.simulate import simulate
+    from .physics.stability import check_step
+
+    numba.set_num_threads(max(1, min(numba_threads, numba.config.NUMBA_NUM_THREADS)))
+    out: dict[str, dict] = {}
+    batch: list[tuple[str, dict, Scene]] = []
+    for rid, overrides in rows:
+        try:
+            scene = scene_for_row(base, overrides)
+            check_step(scene)
+        except SceneError as exc:
+            out[rid] = _row(rid, overrides, "failed", f"scene error: {exc}")
+            continue
+        if scene.method == "verlet":
+            batch.append((rid, overrides, scene))
+            continue
+        started = time.perf_counter()
+        try:
+            r = simulate(scene)
+            if r.error:
+                raise SimulationError(r.error)
+            out[rid] = _row(rid, overrides, "ok", solver=scene.method, seconds=time.perf_counter() - started,
+                            **_metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output))  # fmt: skip
+        except (SimulationError, ValueError, FloatingPointError) as exc:
+            out[rid] = _row(rid, overrides, "failed", f"simulation stopped: {exc}")
+    if batch:
+        started = time.perf_counter()
+        results = simulate_batch([scene for _, _, scene in batch])
+        each = (time.perf_counter() - started) / len(batch)
+        for (rid, overrides, scene), r in zip(batch, results, strict=True):
+            if not r.finite:
+                out[rid] = _row(rid, overrides, "failed", "simulation stopped: the state became non-finite")
+                continue
+            try:
+                metrics = _metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+            except (ValueError, FloatingPointError) as exc:
+                out[rid] = _row(rid, overrides, "failed", f"analysis failed: {exc}")
+                continue
+            out[rid] = _row(rid, overrides, "ok", solver="verlet batch", seconds=each, **metrics)
+    return [out[rid] for rid, _ in rows]
+
+
+# -- results on disk -------------------------------------------------------------------------
+def read_results(path: str | Path) -> list[dict]:
+    """The rows of a results file (empty when there is none)."""
+    import pyarrow.parquet as pq
+
+    if not Path(path).exists():
+        return []
+    try:
+        return pq.read_table(path).to_pylist()
+    except Exception as exc:  # noqa: BLE001 - pyarrow raises several kinds for a damaged file
+        raise SceneError(
+            "--out", str(path), f"is not a readable Parquet file ({exc}); move it away to start over"
+        ) from None
+
+
+def write_results(path: str | Path, rows: list[dict]) -> None:
+    """Write `rows` as Parquet, atomically (a crash mid-write leaves the previous file)."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    columns = list(dict.fromkeys(k for r in rows for k in r))
+    table = pa.Table.from_pylist([{c: r.get(c) for c in columns} for r in rows])
+    tmp = path.with_name(path.name + ".tmp")
+    pq.write_table(table, tmp)
+    os.replace(tmp, path)
+
+
+@dataclass
+class SweepReport:
+    rows: list[dict]
+    ran: int
+    skipped: int
+    failed: int
+    interrupted: bool
+    wall_time: float
+
+
+def run_sweep(
+    sweep: Sweep,
+    out: str | Path,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+    save_every: float = 2.0,
+) -> SweepReport:
+    """Run every row not yet `ok` in `out`, on Dask; rewrite `out` every `save_every` s and at the end."""
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    started = time.perf_counter()
+    previous = {r["row_id"]: r for r in read_results(out)}
+    results: dict[str, dict] = {rid: r for rid, r in previous.items() if r.get("status") == "ok"}
+    todo = []
+    for overrides in sweep.rows:
+        full = {**sweep.fixed, **overrides}
+        rid = row_id(full)
+        if rid not in results:
+            todo.append((rid, overrides, full))
+    skipped = len(sweep.rows) - len(todo)
+    # Rows that fail the scene checks are recorded here; the rest go to the workers.
+    runnable = []
+    for rid, overrides, full in todo:
+        try:
+            scene_for_row(sweep.base, full)
+        except SceneError as exc:
+            results[rid] = _row(rid, full, "failed", f"scene error: {exc}")
+            continue
+        runnable.append((rid, overrides, full))
+    chunks = [runnable[i : i + sweep.batch] for i in range(0, len(runnable), sweep.batch)]
+    order = [row_id({**sweep.fixed, **r}) for r in sweep.rows]
+
+    def save() -> None:
+        write_results(out, [results[rid] for rid in order if rid in results])
+
+    done, total, interrupted = 0, len(todo), False
+    if progress:
+        progress(len(todo) - len(runnable), total)
+    cluster = None
+    if chunks:
+        if scheduler:
+            client = Client(scheduler, timeout="30s")
+        else:
+            n = workers or max(1, min(os.cpu_count() or 1, len(chunks)))
+            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                   dashboard_address=None, silence_logs=50)  # fmt: skip
+            client = Client(cluster)
+        futures = {client.submit(run_rows, sweep.base, [(rid, full) for rid, _, full in chunk], pure=False): chunk
+                   for chunk in chunks}  # fmt: skip
+        last_save = time.perf_counter()
+        try:
+            for future in as_completed(futures):
+                chunk = futures[future]
+                try:
+                    rows = future.result()
+                except Exception as exc:  # noqa: BLE001 - a lost worker or a bug: record it, go on
+                    rows = [_row(rid, full, "failed", f"task failed: {type(exc).__name__}: {exc}")
+                            for rid, _, full in chunk]  # fmt: skip
+                for (rid, _overrides, _full), row in zip(chunk, rows, strict=True):
+                    results[rid] = row
+                done += len(chunk)
+                if progress:
+                    progress(len(todo) - len(runnable) + done, total)
+                if time.perf_counter() - last_save > save_every:
+                    save()
+                    last_save = time.perf_counter()
+        except KeyboardInterrupt:
+            interrupted = True
+            for future in futures:
+                future.cancel()
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    save()
+    ran_rows = [results[rid] for rid, _, _ in todo if rid in results]
+    return SweepReport(
+        rows=[results[rid] for rid in order if rid in results],
+        ran=len(ran_rows),
+        skipped=skipped,
+        failed=sum(1 for r in ran_rows if r["status"] != "ok"),
+        interrupted=interrupted,
+        wall_time=time.perf_counter() - started,
+    )

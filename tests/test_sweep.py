@@ -1,0 +1,129 @@
+"""Sweeps: the batch kernel against simulate, a small sweep on a Dask LocalCluster, resuming, locking orders."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from granchain_ros.analysis.periodicity import impulse_order, locked_order, spectral_order
+from granchain_ros.cli import main
+from granchain_ros.errors import SceneError
+from granchain_ros.physics import load_scene, simulate
+from granchain_ros.physics.batch import simulate_batch
+from granchain_ros.sweep import _metrics, parse_sweep, read_results, row_id, run_rows, run_sweep
+
+
+def test_batch_kernel_matches_simulate_scene_by_scene() -> None:
+    scenes = [
+        load_scene("paper-3", {"duration": 150e-6}),
+        load_scene("paper-10", {"duration": 100e-6, "solver.dt": 2e-9, "output.every": 5}),
+        load_scene(
+            "paper-6", {"duration": 120e-6, "effects": ["precompression"], "damping": None, "horn.q_factor": None}
+        ),  # fmt: skip
+        load_scene(
+            "paper-6",
+            {"duration": 80e-6, "effects": [], "damping": None, "precompression": None, "horn.q_factor": None},
+        ),  # fmt: skip
+    ]
+    for scene, batch in zip(scenes, simulate_batch(scenes), strict=True):
+        r = simulate(scene)
+        assert batch.finite and len(batch.output) == len(r.output)
+        scale = np.max(np.abs(r.output))
+        # The same Verlet steps; only the tip's closed form is evaluated by different code (numpy vs numba).
+        assert np.max(np.abs(batch.output - r.output)) < 1e-9 * scale
+        assert np.max(np.abs(batch.first_v - r.v[:, 0])) < 1e-9 * np.max(np.abs(r.v[:, 0]))
+        np.testing.assert_allclose(batch.horn_v, r.horn_v, rtol=0, atol=1e-12 * np.max(np.abs(r.horn_v)))
+
+
+def test_the_paper_chains_lock_at_f2_f3_f4() -> None:
+    for name, k, period in (("paper-3", 2, 27e-6), ("paper-6", 3, 41e-6), ("paper-10", 4, 55e-6)):
+        scene = load_scene(name)
+        r = simulate(scene)
+        rate, f = scene.output_rate, scene.drive.frequency
+        assert spectral_order(r.output, rate, f) == k
+        assert impulse_order(r.output, rate, f) == k
+        assert locked_order(r.output, rate, f) == k
+        row = _metrics(scene, rate, r.horn_v, r.v[:, 0], r.output)
+        assert row["locking_order"] == k and row["impulse_period"] == pytest.approx(period, rel=0.03)
+
+
+def test_impulse_order_needs_a_regular_train() -> None:
+    rate, f = 100e6, 73e3
+    t = np.arange(int(600e-6 * rate)) / rate
+    train = np.zeros_like(t)
+    for t0 in np.arange(10e-6, 590e-6, 3 / f):  # an impulse every three drive periods
+        train += np.exp(-(((t - t0) / 1e-6) ** 2))
+    assert impulse_order(train, rate, f) == 3
+    rng = np.random.default_rng(1)
+    jittered = np.zeros_like(t)
+    for t0 in np.cumsum(rng.uniform(1.0, 5.0, 40) / f):
+        jittered += np.exp(-(((t - t0) / 1e-6) ** 2))
+    assert impulse_order(jittered, rate, f) is None
+
+
+def test_sweep_files_expand_and_errors_name_the_key() -> None:
+    sweep = parse_sweep({"scene": "paper-6", "grid": {"chain.spheres": [2, 3], "horn.drive.amplitude":
+                                                      {"log": [1e-7, 1e-5, 3]}}})  # fmt: skip
+    assert [r["chain.spheres"] for r in sweep.rows] == [2, 2, 2, 3, 3, 3]
+    np.testing.assert_allclose([r["horn.drive.amplitude"] for r in sweep.rows[:3]], [1e-7, 1e-6, 1e-5], rtol=1e-12)
+    listed = parse_sweep({"scene": "paper-3", "list": [{"chain.spheres": 4}, {"damping": 0.1}]})
+    assert listed.keys == ["chain.spheres", "damping"] and len(listed.rows) == 2
+    for bad, key in (
+        ({"scene": "paper-6", "grid": {"a": 1}, "list": [{}]}, "grid"),
+        ({"scene": "paper-6", "grid": {"chain.spheres": {"log": [0, 1, 3]}}}, "grid.chain.spheres.log"),
+        ({"scene": "paper-6", "grid": {"x": [1]}, "workers": 2}, "workers"),
+        ({"grid": {"x": [1]}}, "scene"),
+    ):
+        with pytest.raises(SceneError) as err:
+            parse_sweep(bad)
+        assert err.value.key == key
+
+
+def test_a_row_the_stepper_would_refuse_is_recorded_not_raised() -> None:
+    base = parse_sweep({"scene": "paper-6", "list": [{}]}).base
+    rows = run_rows(base, [("a", {"solver.dt": 2e-6, "duration": 50e-6}), ("b", {"duration": 50e-6})])
+    assert rows[0]["status"] == "failed" and "solver.dt" in rows[0]["error"]
+    assert rows[1]["status"] == "ok" and rows[1]["solver"] == "verlet batch"
+
+
+def test_small_sweep_on_a_local_cluster_resumes(tmp_path: Path) -> None:
+    sweep = parse_sweep({
+        "scene": "paper-6",
+        "grid": {"chain.spheres": [3, 6, 0], "horn.drive.amplitude": [0.5e-6, 2.0e-6]},
+        "set": {"duration": 150e-6},
+        "batch": 2,
+    })  # fmt: skip
+    out = tmp_path / "results.parquet"
+    seen = []
+    report = run_sweep(sweep, out, workers=2, progress=lambda done, total: seen.append((done, total)))
+    assert (report.ran, report.skipped, report.failed, report.interrupted) == (6, 0, 2, False)
+    assert seen[-1] == (6, 6)
+    rows = read_results(out)
+    assert [r["row_id"] for r in rows] == [row_id({"duration": 150e-6, **r}) for r in sweep.rows]
+    failed = [r for r in rows if r["status"] == "failed"]
+    assert len(failed) == 2 and all("chain.spheres = 0" in r["error"] for r in failed)
+    # A row as the sweep computed it (batch kernel, in a worker) against simulate in this process.
+    row = next(r for r in rows if r["chain.spheres"] == 6 and r["horn.drive.amplitude"] == 2.0e-6)
+    scene = load_scene("paper-6", {"chain.spheres": 6, "horn.drive.amplitude": 2.0e-6, "duration": 150e-6})
+    r = simulate(scene)
+    direct = _metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
+    for key in ("peak_output_velocity", "peak_first_velocity", "lowest_line", "impulse_period"):
+        assert row[key] == pytest.approx(direct[key], rel=1e-9), key
+    # Run again: the ok rows are skipped, only the failed ones are tried (and fail) again.
+    again = run_sweep(sweep, out, workers=2)
+    assert (again.ran, again.skipped, again.failed) == (2, 4, 2)
+    assert read_results(out) == rows
+
+
+def test_sweep_command_reports_and_exits(tmp_path: Path, capsys) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump({"scene": "paper-3", "list": [{"duration": 60e-6}], "colour": 1}))
+    assert main(["sweep", str(path)]) == 2
+    assert "colour" in capsys.readouterr().err
+    path.write_text(yaml.safe_dump({"scene": "paper-3", "list": [{"duration": 60e-6}, {"duration": 80e-6}]}))
+    assert main(["sweep", str(path), "--workers", "1"]) == 0
+    assert "2 rows, 0 already done, 2 run (0 failed)" in capsys.readouterr().out
+    assert len(read_results(tmp_path / "s.parquet")) == 2
