@@ -312,6 +312,28 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 1 if report.failed else 0
 
 
+def cmd_report(args: argparse.Namespace) -> int:
+    from .report import paper_report
+
+    bar = ProgressBar("regime map", delay=0.0)
+    path = paper_report(args.out, workers=args.workers, scheduler=args.scheduler,
+                        progress=lambda done, total: bar(done / total if total else 1.0))  # fmt: skip
+    print(f"wrote {path} and its figures")
+    return 0
+
+
+def cmd_regime_map(args: argparse.Namespace) -> int:
+    from .report import regime_map, regime_table
+
+    bar = ProgressBar("regime map", delay=0.0)
+    rows, files = regime_map(args.out, workers=args.workers, scheduler=args.scheduler,
+                             progress=lambda done, total: bar(done / total if total else 1.0))  # fmt: skip
+    print(regime_table(rows))
+    for path in files:
+        print(f"wrote {path}")
+    return 0
+
+
 def cmd_recover(args: argparse.Namespace) -> int:
     from .io.mcap_session import recover
 
@@ -387,6 +409,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
     p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
     p.set_defaults(func=cmd_sweep)
+
+    p = sub.add_parser("regime-map", help="which chains lock into impulse trains, and at what drive (a sweep)")
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
+    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    p.set_defaults(func=cmd_regime_map)
+
+    p = sub.add_parser("report", help="reports: `report paper` reproduces the paper's analyses")
+    p.add_argument("which", choices=["paper"])
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
+    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("view", help="turn a recorded session into Rerun views (.rrd)")
     p.add_argument("session", metavar="SESSION.mcap")

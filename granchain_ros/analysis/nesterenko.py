@@ -33,3 +33,47 @@ def solitary_wave_profile(x: np.ndarray, speed: float, c: float, diameter: float
 def profile_half_width(diameter: float) -> float:
     """Full width at half maximum [m] of the Eq. 7 profile: cos^4 = 1/2."""
     return 2.0 * math.acos(0.5**0.25) * 5.0 * diameter / math.sqrt(10.0)
+
+
+def transit(t: np.ndarray, v: np.ndarray, diameter: float) -> tuple[float, float]:
+    """(speed [m/s], half-maximum width [diameters]) of the largest impulse crossing a chain.
+
+    `v` is every sphere's velocity (T x N). The impulse is sphere 1's largest peak; its speed
+    is the distance from sphere 1 to sphere N over the time between their peaks (each refined
+    by a parabola), and its width is the full width at half maximum of the pulse at the
+    middle sphere, in time, times that speed. nan when the chain is too short (N < 2).
+    """
+    n = v.shape[1]
+    if n < 2 or len(t) < 3:
+        return float("nan"), float("nan")
+    dt = t[1] - t[0]
+
+    def peak_after(i: int, start: int, stop: int) -> tuple[int, float]:
+        k = start + int(np.argmax(v[start:stop, i]))
+        if 0 < k < len(t) - 1:
+            y0, y1, y2 = v[k - 1 : k + 2, i]
+            curvature = y0 - 2 * y1 + y2
+            return k, t[k] + (0.5 * (y0 - y2) / curvature * dt if curvature != 0 else 0.0)
+        return k, t[k]
+
+    k1, t1 = peak_after(0, 0, len(t))
+    # The pulse reaches sphere N within (N - 1) diameters at 100 m/s (far slower than any wave here).
+    reach = k1 + int((n - 1) * diameter / 100.0 / dt) + 2
+    _, tn = peak_after(n - 1, k1, min(len(t), reach))
+    if tn <= t1:
+        return float("nan"), float("nan")
+    speed = (n - 1) * diameter / (tn - t1)
+    m = n // 2
+    km, _ = peak_after(m, k1, min(len(t), reach))
+    x = v[:, m]
+    half = x[km] / 2
+    lo, hi = km, km
+    while lo > 0 and x[lo - 1] >= half:
+        lo -= 1
+    while hi < len(x) - 1 and x[hi + 1] >= half:
+        hi += 1
+    if lo == 0 or hi == len(x) - 1:
+        return speed, float("nan")
+    left = t[lo - 1] + (half - x[lo - 1]) / (x[lo] - x[lo - 1]) * dt
+    right = t[hi] + (x[hi] - half) / (x[hi] - x[hi + 1]) * dt
+    return speed, (right - left) * speed / diameter
