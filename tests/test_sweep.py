@@ -127,3 +127,27 @@ def test_sweep_command_reports_and_exits(tmp_path: Path, capsys) -> None:
     assert main(["sweep", str(path), "--workers", "1"]) == 0
     assert "2 rows, 0 already done, 2 run (0 failed)" in capsys.readouterr().out
     assert len(read_results(tmp_path / "s.parquet")) == 2
+
+
+def test_an_interrupted_sweep_keeps_finished_rows_and_a_named_scheduler_works(tmp_path: Path) -> None:
+    from dask.distributed import LocalCluster
+
+    sweep = parse_sweep({"scene": "paper-3", "grid": {"horn.drive.amplitude": [0.5e-6, 1.0e-6, 1.4e-6, 2.0e-6]},
+                         "set": {"duration": 60e-6}, "batch": 1})  # fmt: skip
+    out = tmp_path / "r.parquet"
+    calls = []
+
+    def stop_after_first(done: int, total: int) -> None:
+        calls.append(done)
+        if done >= 1:
+            raise KeyboardInterrupt  # what Ctrl-C raises in the main thread
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as cluster:  # fmt: skip
+        report = run_sweep(sweep, out, scheduler=cluster.scheduler_address, progress=stop_after_first)
+        assert report.interrupted
+        kept = read_results(out)
+        assert 1 <= len(kept) < 4 and all(r["status"] == "ok" for r in kept)
+        finished = run_sweep(sweep, out, scheduler=cluster.scheduler_address)
+    assert finished.skipped == len(kept) and finished.ran == 4 - len(kept) and not finished.interrupted
+    assert [r["status"] for r in read_results(out)] == ["ok"] * 4
