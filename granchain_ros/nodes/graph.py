@@ -22,6 +22,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from granchain_msgs.msg import Spectrum, WaveformBlock
 from rclpy.context import Context
+from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -43,6 +44,8 @@ from .visualiser import SPECTRUM_TOPIC, VisualiserNode
 
 #: Wall-clock seconds the graph may go without progress before `run_graph` gives up.
 STALL_TIMEOUT = 30.0
+#: Wall-clock seconds a finished source waits for readers in other processes to acknowledge its messages.
+DELIVERY_TIMEOUT = 10.0
 
 
 def vibrometer_samples(scene: Scene) -> tuple[int, float]:
@@ -380,6 +383,11 @@ def play_source(
         source = session.add(node_factory(session.context))
         while not session.stop.is_set() and not source.done:
             session.executor.spin_once(timeout_sec=0.01)
+        if not session.stop.is_set():
+            # Readers in other processes may still be taking large blocks: wait (bounded) until every
+            # reliable reader has acknowledged everything, so ending the process loses nothing.
+            for publisher in source.publishers:
+                publisher.wait_for_all_acked(Duration(seconds=DELIVERY_TIMEOUT))
         for _ in range(20):  # let the recorder take what is still queued
             session.executor.spin_once(timeout_sec=0.01)
     return source, recorder, session.stop.is_set()
