@@ -32,7 +32,8 @@ from typing import Any
 import numpy as np
 
 from .errors import SceneError
-from .physics.scene import Scene, scene_from_dict, scene_source, set_dotted, yaml_load
+from .physics.scene import Scene, scene_from_dict, scene_source, set_dotted
+from .validation import read_yaml_file
 
 #: Columns every row has, besides the swept keys.
 METRICS = (
@@ -118,15 +119,7 @@ def _product(axes: list[list]) -> Iterable[tuple]:
 
 
 def load_sweep(path: str | Path) -> Sweep:
-    try:
-        text = Path(path).read_text()
-    except OSError as exc:
-        raise SceneError("sweep", str(path), f"cannot read: {exc.strerror}") from None
-    try:
-        data = yaml_load(text)
-    except Exception as exc:  # noqa: BLE001 - any YAML error is the user's file
-        raise SceneError("sweep", str(path), f"not valid YAML: {exc}") from None
-    return parse_sweep(data, str(path))
+    return parse_sweep(read_yaml_file(path, "sweep"), str(path))
 
 
 def row_id(overrides: dict[str, Any]) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Any
 
 from .errors import SceneError
@@ -42,3 +43,17 @@ def whole_number(value: Any, key: str, low: int, high: int) -> int:
     if not low <= value <= high:
         raise SceneError(key, value, f"must be a whole number from {low} to {high}")
     return value
+
+
+def read_yaml_file(path: str | Path, key: str) -> Any:
+    """Parse a YAML file (safe loader); an unreadable or malformed file is a `SceneError` naming `key` and the path."""
+    import yaml
+
+    try:
+        text = Path(path).read_text()
+    except OSError as exc:
+        raise SceneError(key, str(path), f"cannot read: {exc.strerror}") from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise SceneError(key, str(path), f"not valid YAML: {exc}") from None

@@ -21,3 +21,15 @@ def start_run(*args: str) -> subprocess.Popen:
         proc.kill()
         pytest.fail(first + proc.stderr.read())
     return proc
+
+
+@pytest.fixture
+def context():
+    """A private rclpy context for nodes built inside a test."""
+    import rclpy
+    from rclpy.context import Context
+
+    ctx = Context()
+    rclpy.init(context=ctx)
+    yield ctx
+    rclpy.try_shutdown(context=ctx)

@@ -8,7 +8,6 @@ import pytest
 import rclpy
 from conftest import start_run
 from diagnostic_msgs.msg import DiagnosticStatus
-from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
@@ -80,14 +79,6 @@ def test_vibrometer_effects_sample_quantise_and_add_noise():
     # Noise (1e-3 m/s rms) plus quantisation (step / sqrt(12) rms), within 10%.
     expected = np.sqrt(1e-3**2 + step**2 / 12)
     assert residual.std() == pytest.approx(expected, rel=0.1)
-
-
-@pytest.fixture
-def context():
-    ctx = Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
 
 
 @pytest.mark.parametrize(

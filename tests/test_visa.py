@@ -216,17 +216,6 @@ def test_dry_run_command_reports_a_fault_and_exits_1(tmp_path: Path) -> None:
 
 
 # -- behind the nodes ----------------------------------------------------------------------------
-@pytest.fixture
-def context():
-    import rclpy
-    from rclpy.context import Context
-
-    ctx = Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
-
-
 def test_generator_node_fault_reports_turns_output_off_and_stays_up(context, sent: list[str]) -> None:
     from rclpy.parameter import Parameter
 

@@ -15,7 +15,6 @@ from .lab import GeneratorConfig, check_burst, drive_amplitude
 from .visa import InstrumentError, VisaLink
 
 IDENTITY = "33120A"
-NO_ERROR = "+0"
 SAFE_STATE = "APPL:DC DEF,DEF,0"
 
 
@@ -25,6 +24,7 @@ class Agilent33120A:
     def __init__(self, link: VisaLink, config: GeneratorConfig) -> None:
         self.link, self.config = link, config
         self.label = link.label
+        self.identity = ""  # the *IDN? answer, once identified
         self.configured: ToneBurst | None = None
 
     def identify(self) -> str:
@@ -32,13 +32,11 @@ class Agilent33120A:
         idn = self.link.query("*IDN?")
         if IDENTITY not in idn.upper():
             raise InstrumentError(self.label, "*IDN?", f"answered {idn!r}; expected an HP/Agilent {IDENTITY}")
+        self.identity = idn
         return idn
 
     def _send(self, command: str) -> None:
-        self.link.write(command)
-        answer = self.link.query("SYST:ERR?")
-        if not answer.startswith(NO_ERROR):
-            raise InstrumentError(self.label, command, f"the instrument refused it: {answer}")
+        self.link.send(command, "SYST:ERR?")
 
     def configure(self, burst: ToneBurst) -> None:
         """Set up a bus-triggered burst of `burst` (tip amplitude in m, via horn_gain); output idles at 0 V."""

@@ -83,6 +83,7 @@ class KeysightInfiniiVision:
     def __init__(self, link: VisaLink, config: DigitizerConfig) -> None:
         self.link, self.config = link, config
         self.label = link.label
+        self.identity = ""  # the *IDN? answer, once identified
         self._armed_at: float | None = None
 
     def identify(self) -> str:
@@ -91,13 +92,11 @@ class KeysightInfiniiVision:
         maker_ok = len(fields) >= 2 and any(m in fields[0].upper() for m in ("KEYSIGHT", "AGILENT"))
         if not maker_ok or not fields[1].upper().startswith(("DSO-X", "MSO-X", "DSOX", "MSOX")):
             raise InstrumentError(self.label, "*IDN?", f"answered {idn!r}; expected a Keysight InfiniiVision scope")
+        self.identity = idn
         return idn
 
     def _send(self, command: str) -> None:
-        self.link.write(command)
-        answer = self.link.query(":SYSTem:ERRor?")
-        if not answer.startswith("+0"):
-            raise InstrumentError(self.label, command, f"the instrument refused it: {answer}")
+        self.link.send(command, ":SYSTem:ERRor?")
 
     def configure(self) -> None:
         c = self.config

@@ -15,7 +15,7 @@ from typing import Any, Mapping
 import yaml
 
 from ..errors import SceneError
-from ..validation import number, whole_number
+from ..validation import number, read_yaml_file, whole_number
 
 GENERATOR_DRIVERS = ("agilent_33120a", "simulated")
 DIGITIZER_DRIVERS = ("keysight_infiniivision", "simulated")
@@ -194,15 +194,7 @@ def parse_lab(data: Any, path: str = "") -> LabConfig:
 
 def load_lab(path: str | Path) -> LabConfig:
     """Read and check a lab.yaml."""
-    try:
-        text = Path(path).read_text()
-    except OSError as exc:
-        raise SceneError("--instruments", str(path), f"cannot read: {exc.strerror}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise SceneError("--instruments", str(path), f"not valid YAML: {exc}") from None
-    return parse_lab(data, str(path))
+    return parse_lab(read_yaml_file(path, "--instruments"), str(path))
 
 
 def section_yaml(config: GeneratorConfig | DigitizerConfig) -> str:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .digitizer import Digitizer, KeysightInfiniiVision, SimulatedDigitizer
 from .function_generator import FunctionGenerator, SimulatedFunctionGenerator
@@ -19,14 +19,7 @@ def open_generator(config: GeneratorConfig) -> FunctionGenerator:
         return SimulatedFunctionGenerator()
     from .agilent33120a import Agilent33120A
 
-    link = VisaLink("function generator", config.address, resource_manager(config.visa_library), config.timeout)
-    generator = Agilent33120A(link, config)
-    try:
-        generator.identify()
-    except InstrumentError:
-        link.close()
-        raise
-    return generator
+    return _identified("function generator", config, Agilent33120A)
 
 
 def open_digitizer(config: DigitizerConfig, scene: Scene | None = None) -> Digitizer:
@@ -35,21 +28,26 @@ def open_digitizer(config: DigitizerConfig, scene: Scene | None = None) -> Digit
         if scene is None:
             raise ValueError("the simulated digitizer needs a scene")
         return SimulatedDigitizer(config, scene)
-    link = VisaLink("digitizer", config.address, resource_manager(config.visa_library), config.timeout)
-    digitizer = KeysightInfiniiVision(link, config)
+    return _identified("digitizer", config, KeysightInfiniiVision)
+
+
+def _identified(kind: str, config: GeneratorConfig | DigitizerConfig, driver_class: type) -> Any:
+    """A driver of `driver_class` on a new VISA link, its identity checked (the link closed if not)."""
+    link = VisaLink(kind, config.address, resource_manager(config.visa_library), config.timeout)
+    driver = driver_class(link, config)
     try:
-        digitizer.identify()
+        driver.identify()
     except InstrumentError:
         link.close()
         raise
-    return digitizer
+    return driver
 
 
 def query_identities(lab: LabConfig) -> list[tuple[str, str, str]]:
     """The wiring check: (instrument, address, *IDN? answer or the fault) for each instrument; sends only *IDN?."""
-    rows = []
     from .agilent33120a import Agilent33120A
 
+    rows = []
     for kind, config, driver_class in (
         ("function generator", lab.function_generator, Agilent33120A),
         ("digitizer", lab.digitizer, KeysightInfiniiVision),
@@ -57,14 +55,10 @@ def query_identities(lab: LabConfig) -> list[tuple[str, str, str]]:
         if config is None or config.driver == "simulated":
             continue
         try:
-            link = VisaLink(kind, config.address, resource_manager(config.visa_library), config.timeout)
-        except InstrumentError as exc:
-            rows.append((kind, config.address, f"FAULT {exc.reason}"))
-            continue
-        try:
-            rows.append((kind, config.address, driver_class(link, config).identify()))
+            driver = _identified(kind, config, driver_class)
         except InstrumentError as exc:
             rows.append((kind, config.address, f"FAULT {exc.command}: {exc.reason}"))
-        finally:
-            link.close()
+            continue
+        rows.append((kind, config.address, driver.identity))
+        driver.link.close()
     return rows

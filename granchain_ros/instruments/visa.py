@@ -78,6 +78,13 @@ class VisaLink:
         except pyvisa.errors.VisaIOError as exc:
             raise InstrumentError(self.label, command, self._describe(exc)) from None
 
+    def send(self, command: str, error_query: str) -> None:
+        """Write a setting, then read the error queue (`error_query`); a refusal names the command."""
+        self.write(command)
+        answer = self.query(error_query)
+        if not answer.startswith("+0"):
+            raise InstrumentError(self.label, command, f"the instrument refused it: {answer}")
+
     def query_block(self, command: str) -> bytes:
         """Send `command` and read its IEEE 488.2 definite-length block (#<n><length><bytes>) exactly."""
         import pyvisa
