@@ -102,3 +102,29 @@ def locking_order(lowest_line: float, drive_frequency: float, tolerance: float =
     if k >= 1 and abs(drive_frequency / k - lowest_line) <= tolerance * drive_frequency / k:
         return int(k)
     return None
+
+
+#: The spectrogram's view of the output: averaged down to this rate [Hz], 256-point segments, up to this frequency.
+SPECTROGRAM_RATE = 2.0e6
+SPECTROGRAM_MAX_FREQUENCY = 400.0e3
+
+
+def spectrogram_db(signal: np.ndarray, sample_rate: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """(frequencies [Hz], segment centres [s from the first sample], power [dB re 1 (unit)^2], F x T) of a signal.
+
+    The signal is first averaged over blocks down to about SPECTROGRAM_RATE (a boxcar low-pass
+    before decimating), then cut into 256-point segments overlapping by 7/8. None when too short.
+    """
+    from scipy.signal import spectrogram
+
+    x = np.asarray(signal, dtype=float)
+    factor = max(1, int(round(sample_rate / SPECTROGRAM_RATE)))
+    usable = len(x) // factor * factor
+    x = x[:usable].reshape(-1, factor).mean(axis=1)
+    nperseg = min(256, len(x))
+    if nperseg < 16:
+        return None
+    f, t, power = spectrogram(x, fs=sample_rate / factor, nperseg=nperseg, noverlap=nperseg * 7 // 8,
+                              scaling="spectrum")  # fmt: skip
+    keep = f <= SPECTROGRAM_MAX_FREQUENCY
+    return f[keep], t, 10.0 * np.log10(np.maximum(power[keep], 1e-16))

@@ -260,34 +260,24 @@ def run_graph(
                     Parameter(k, value=v) for k, v in rerun.items()]))  # fmt: skip
                 viewer.describe(scene.name, scene.spheres)
             spectrum_params = list(params["spectrum"])
-            generator = chain = None
+            chain = None
             lab_fg = instruments.function_generator if instruments is not None else None
             lab_dig = instruments.digitizer if instruments is not None else None
-            instrument_nodes: list = []
-            if lab_fg is not None:
-                params["function_generator"] += [Parameter("backend", value="visa"),
-                                                 Parameter("instrument_yaml", value=section_yaml(lab_fg))]  # fmt: skip
+            instrument_nodes: list = []  # nodes on real instruments: a fault of theirs stops the run
+            if lab_dig is not None and source is not None:
+                raise ValueError("a digitizer in the lab file and a source cannot both feed the vibrometer topics")
             if lab_dig is not None:
-                if source is not None:
-                    raise ValueError("a digitizer in the lab file and a source cannot both feed the vibrometer topics")
-                vib = session.add(VibrometerNode(context=context, parameter_overrides=[
+                instrument_nodes.append(session.add(VibrometerNode(context=context, parameter_overrides=[
                     Parameter("backend", value="visa"), Parameter("instrument_yaml", value=section_yaml(lab_dig)),
                     Parameter("scene_yaml", value=scene.to_yaml()), Parameter("records", value=1),
-                    Parameter("output_target", value=f"sphere_{scene.spheres}")]))  # fmt: skip
-                instrument_nodes.append(vib)
+                    Parameter("output_target", value=f"sphere_{scene.spheres}")])))  # fmt: skip
                 expected, rate, channels = lab_dig.points, lab_dig.sample_rate, list(lab_dig.channels)
-                generator = session.add(
-                    FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
-                )
             elif source is None:
                 expected, rate = vibrometer_samples(scene)
                 channels = list(CHANNELS)
                 session.add(VibrometerNode(context=context, parameter_overrides=params["vibrometer"]))
                 chain = session.add(ChainNode(context=context, parameter_overrides=params["chain"]))
                 session.add(HornNode(context=context, parameter_overrides=params["horn"]))
-                generator = session.add(
-                    FunctionGeneratorNode(context=context, parameter_overrides=params["function_generator"])
-                )
             elif source[0] == "file":
                 node = session.add(FileSourceNode(context=context, parameter_overrides=[
                     Parameter("path", value=source[1]), Parameter("sensitivity", value=float(sensitivity or 0.0)),
@@ -301,13 +291,20 @@ def run_graph(
                 channels, expected, rate = list(samples), min(samples.values()), None
             else:
                 raise ValueError(f"unknown source {source[0]!r}: file or replay")
+            generator = None
+            if source is None:  # a drive: for the simulated rig, or for the lab's
+                generator_params = params["function_generator"]
+                if lab_fg is not None:
+                    generator_params += [Parameter("backend", value="visa"),
+                                         Parameter("instrument_yaml", value=section_yaml(lab_fg))]  # fmt: skip
+                generator = session.add(FunctionGeneratorNode(context=context, parameter_overrides=generator_params))
+                if lab_fg is not None:
+                    instrument_nodes.append(generator)
             if rate is not None:
                 spectrum_params = [p for p in spectrum_params if p.name != "window"] + [
                     Parameter("window", value=expected / rate)
                 ]
             session.add(SpectrumNode(context=context, parameter_overrides=spectrum_params))
-            if lab_fg is not None:
-                instrument_nodes.append(generator)
             if generator is not None and generator.fault is None:
                 generator.fire(0.0)
             last_progress, last_count = time.perf_counter(), -1

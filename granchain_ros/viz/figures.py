@@ -12,10 +12,34 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..analysis.spectrum import amplitude_spectrum, spectral_lines  # noqa: E402
+from ..analysis.spectrum import amplitude_spectrum, spectral_lines, spectrogram_db  # noqa: E402
 
 if TYPE_CHECKING:
     from ..physics.scene import Scene
+
+
+def _waveform_axes(ax: Any, t: np.ndarray, input_velocity: np.ndarray, output_velocity: np.ndarray) -> None:
+    """Input (grey; skipped when empty) and output (black) velocity against time [us]."""
+    if len(input_velocity):
+        ax.plot(t * 1e6, input_velocity, color="0.65", lw=0.8, label="input (horn tip)")
+    ax.plot(t * 1e6, output_velocity, color="k", lw=0.9, label="output (last sphere)")
+    ax.set(xlabel="time [us]", ylabel="velocity [m/s]")
+    ax.legend(loc="upper right")
+
+
+def _spectrum_axes(ax: Any, output_velocity: np.ndarray, rate: float, drive_frequency: float | None) -> Any:
+    """The output's amplitude spectrum up to 500 kHz with its lines (and f/k marks); returns the lines."""
+    spectrum = amplitude_spectrum(output_velocity, rate)
+    lines = spectral_lines(spectrum)
+    keep = spectrum.frequencies <= 500e3
+    ax.plot(spectrum.frequencies[keep] / 1e3, spectrum.amplitudes[keep] * 1e3, color="k", lw=0.9)
+    ax.plot(lines.frequencies / 1e3, lines.amplitudes * 1e3, "v", color="tab:red", ms=5, label="spectral lines")
+    if drive_frequency:
+        for k in (1, 2, 3, 4):
+            ax.axvline(drive_frequency / k / 1e3, color="tab:blue", lw=0.6, ls=":")
+    ax.set(xlabel="frequency [kHz] (dotted: f, f/2, f/3, f/4)", ylabel="amplitude [mm/s]")
+    ax.legend(loc="upper right")
+    return lines
 
 
 def waveform_and_spectrum(
@@ -27,30 +51,13 @@ def waveform_and_spectrum(
     drive_frequency: float | None = None,
 ) -> Path:
     """Input and output velocity against time, and the output's amplitude spectrum with its lines."""
-    rate = 1.0 / (t[1] - t[0])
-    spectrum = amplitude_spectrum(output_velocity, rate)
-    lines = spectral_lines(spectrum)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 7), constrained_layout=True)
-    top.plot(t * 1e6, input_velocity, color="0.65", lw=0.8, label="input (horn tip)")
-    top.plot(t * 1e6, output_velocity, color="k", lw=0.9, label="output (last sphere)")
-    top.set_xlabel("time [us]")
-    top.set_ylabel("velocity [m/s]")
-    top.legend(loc="upper right")
+    _waveform_axes(top, t, input_velocity, output_velocity)
     top.set_title(title)
-    keep = spectrum.frequencies <= 500e3
-    bottom.plot(spectrum.frequencies[keep] / 1e3, spectrum.amplitudes[keep] * 1e3, color="k", lw=0.9)
-    bottom.plot(lines.frequencies / 1e3, lines.amplitudes * 1e3, "v", color="tab:red", ms=5, label="spectral lines")
-    if drive_frequency:
-        for k in (1, 2, 3, 4):
-            bottom.axvline(drive_frequency / k / 1e3, color="tab:blue", lw=0.6, ls=":")
-    bottom.set_xlabel("frequency [kHz] (dotted: f, f/2, f/3, f/4)")
-    bottom.set_ylabel("amplitude [mm/s]")
-    bottom.legend(loc="upper right")
+    _spectrum_axes(bottom, output_velocity, 1.0 / (t[1] - t[0]), drive_frequency)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 @dataclass
@@ -90,47 +97,27 @@ def _save(fig: Any, path: Path) -> Path:
 def write_figures(data: RunData, out: str | Path) -> list[Path]:
     """PNG figures of the Rerun views: fig2_waveforms, fig3_spectrum, spectrogram, and with a chain
     fig9_velocities, fig11_displacements, chain_forces (space-time map of contact forces)."""
-    from scipy.signal import spectrogram
-
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    us = data.t * 1e6
     fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
-    if len(data.input):
-        ax.plot(us, data.input, color="0.65", lw=0.8, label="input (horn tip)")
-    ax.plot(us, data.output, color="k", lw=0.9, label="output (last sphere)")
-    ax.set(xlabel="time [us]", ylabel="velocity [m/s]", title=f"{data.title}: input and output velocity")
-    ax.legend(loc="upper right")
+    _waveform_axes(ax, data.t, data.input, data.output)
+    ax.set_title(f"{data.title}: input and output velocity")
     written.append(_save(fig, out / "fig2_waveforms.png"))
 
-    spectrum = amplitude_spectrum(data.output, data.sample_rate)
-    lines = spectral_lines(spectrum)
     fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
-    keep = spectrum.frequencies <= 500e3
-    ax.plot(spectrum.frequencies[keep] / 1e3, spectrum.amplitudes[keep] * 1e3, color="k", lw=0.9)
-    ax.plot(lines.frequencies / 1e3, lines.amplitudes * 1e3, "v", color="tab:red", ms=5, label="spectral lines")
-    if data.drive_frequency:
-        for k in (1, 2, 3, 4):
-            ax.axvline(data.drive_frequency / k / 1e3, color="tab:blue", lw=0.6, ls=":")
-    ax.set(xlabel="frequency [kHz] (dotted: f, f/2, f/3, f/4)", ylabel="amplitude [mm/s]",
-           title=f"{data.title}: output spectrum, lowest line {lines.lowest / 1e3:.2f} kHz")  # fmt: skip
-    ax.legend(loc="upper right")
+    lines = _spectrum_axes(ax, data.output, data.sample_rate, data.drive_frequency)
+    ax.set_title(f"{data.title}: output spectrum, lowest line {lines.lowest / 1e3:.2f} kHz")
     written.append(_save(fig, out / "fig3_spectrum.png"))
 
-    factor = max(1, int(round(data.sample_rate / 2.0e6)))
-    usable = len(data.output) // factor * factor
-    x = data.output[:usable].reshape(-1, factor).mean(axis=1)
-    nperseg = min(256, len(x))
-    f, ts, power = spectrogram(x, fs=data.sample_rate / factor, nperseg=nperseg, noverlap=nperseg * 7 // 8,
-                               scaling="spectrum")  # fmt: skip
-    keep = f <= 400e3
-    fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
-    mesh = ax.pcolormesh((data.t[0] + ts) * 1e6, f[keep] / 1e3, 10 * np.log10(np.maximum(power[keep], 1e-16)),
-                         shading="auto", cmap="viridis")  # fmt: skip
-    fig.colorbar(mesh, ax=ax, label="dB re 1 m/s")
-    ax.set(xlabel="time [us]", ylabel="frequency [kHz]", title=f"{data.title}: output spectrogram")
-    written.append(_save(fig, out / "spectrogram.png"))
+    result = spectrogram_db(data.output, data.sample_rate)
+    if result is not None:
+        f, ts, db = result
+        fig, ax = plt.subplots(figsize=(9, 4), constrained_layout=True)
+        mesh = ax.pcolormesh((data.t[0] + ts) * 1e6, f / 1e3, db, shading="auto", cmap="viridis")
+        fig.colorbar(mesh, ax=ax, label="dB re 1 m/s")
+        ax.set(xlabel="time [us]", ylabel="frequency [kHz]", title=f"{data.title}: output spectrogram")
+        written.append(_save(fig, out / "spectrogram.png"))
 
     if data.displacement is not None and data.velocity is not None:
         n = data.displacement.shape[1]

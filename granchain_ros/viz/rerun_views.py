@@ -35,9 +35,6 @@ CHAIN_FRAME_RATE = 1.0e6
 SPHERE_TRACE_RATE = 10.0e6
 #: Displacements are tiny against the 1 mm spheres; the 3-D view multiplies them by this.
 DEFAULT_EXAGGERATION = 50.0
-#: Rate [Hz] the output is averaged down to before its spectrogram, and the highest frequency shown.
-SPECTROGRAM_RATE = 2.0e6
-SPECTROGRAM_MAX_FREQUENCY = 400.0e3
 
 
 def _colour_table() -> np.ndarray:
@@ -69,7 +66,7 @@ def _time_column(t: np.ndarray) -> Any:
     return rr.TimeColumn(TIMELINE, duration=np.round(np.asarray(t) * 1e9).astype(np.int64).view("timedelta64[ns]"))
 
 
-def blueprint(spheres: int | None = None) -> Any:
+def blueprint() -> Any:
     """The layout: Fig. 2 and Fig. 3 on top, the spectrogram and the chain, then Figs. 9-11's per-sphere traces."""
     import rerun.blueprint as rrb
 
@@ -154,29 +151,23 @@ class RunViews:
         self._spectrogram(time)
 
     def _spectrogram(self, time: float) -> None:
-        from scipy.signal import spectrogram
+        from ..analysis.spectrum import spectrogram_db
 
         if not self._output:
             return
         start, rate = self._output[0][0], self._output[0][1]
         samples = np.concatenate([s for _, _, s in self._output])
         self._output = []
-        factor = max(1, int(round(rate / SPECTROGRAM_RATE)))
-        usable = len(samples) // factor * factor
-        x = samples[:usable].reshape(-1, factor).mean(axis=1)  # boxcar average: a low-pass before decimating
-        fs = rate / factor
-        nperseg = min(256, len(x))
-        if nperseg < 16:
+        result = spectrogram_db(samples, rate)
+        if result is None:
             return
-        f, t, power = spectrogram(x, fs=fs, nperseg=nperseg, noverlap=nperseg * 7 // 8, scaling="spectrum")
-        keep = f <= SPECTROGRAM_MAX_FREQUENCY
-        db = 10.0 * np.log10(np.maximum(power[keep], 1e-16))
+        f, t, db = result
         rr = self.rr
         self.recording.set_time(TIMELINE, duration=time)
         self.recording.log("spectrogram", rr.Tensor(db[::-1].astype(np.float32), dim_names=["frequency", "time"]))
         self.recording.log(
             "spectrogram/axes",
-            rr.TextDocument(f"rows: {f[keep][-1] / 1e3:.0f} kHz (top) to 0 Hz (bottom), {f[1] / 1e3:.2f} kHz apart; "
+            rr.TextDocument(f"rows: {f[-1] / 1e3:.0f} kHz (top) to 0 Hz (bottom), {f[1] / 1e3:.2f} kHz apart; "
                             f"columns: {start * 1e6 + t[0] * 1e6:.1f} to {start * 1e6 + t[-1] * 1e6:.1f} us"),
         )  # fmt: skip
         self.counts["spectrogram"] = self.counts.get("spectrogram", 0) + 1
@@ -263,14 +254,13 @@ def open_recording(
     path: str | None = None,
     spawn: bool = False,
     connect: str | None = None,
-    spheres: int | None = None,
     recording_id: str | None = None,
 ) -> Any:
     """A Rerun recording stream with the blueprint, writing to `path` (.rrd), a spawned viewer, and/or `connect` URL."""
     import rerun as rr
 
     recording = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
-    bp = blueprint(spheres)
+    bp = blueprint()
     sinks = []
     if path:
         sinks.append(rr.FileSink(str(path)))
