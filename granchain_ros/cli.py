@@ -489,6 +489,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InstrumentError as exc:
         print(f"granchain: instrument fault: {exc}", file=sys.stderr)
         return 1
+    except OSError as exc:  # a folder or file given on the command line that cannot be written or read
+        print(f"granchain: {exc.filename or 'file'}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("granchain: interrupted", file=sys.stderr)
         return 130

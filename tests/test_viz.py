@@ -113,3 +113,10 @@ def test_a_visualiser_without_a_sink_is_refused(capsys) -> None:  # noqa: ANN001
 
     assert visualiser_main(["--ros-args", "-p", "spawn:=false"]) == 2
     assert "visualiser.rrd" in capsys.readouterr().err
+
+
+def test_an_rrd_that_cannot_be_written_is_a_clear_error(tmp_path: Path, capsys) -> None:  # noqa: ANN001
+    missing = tmp_path / "no-such-folder" / "run.rrd"
+    assert main(["run", "paper-3", "--duration", "20e-6", "--rerun", str(missing)]) == 2
+    err = capsys.readouterr().err
+    assert f"rrd = '{missing}': cannot be written: its folder does not exist" in err and "Traceback" not in err

@@ -20,9 +20,12 @@ Entity paths:
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from ..errors import SceneError
 
 #: Rerun's application id for granchain recordings.
 APPLICATION_ID = "granchain"
@@ -259,6 +262,8 @@ def open_recording(
     """A Rerun recording stream with the blueprint, writing to `path` (.rrd), a spawned viewer, and/or `connect` URL."""
     import rerun as rr
 
+    if path and not Path(path).parent.is_dir():
+        raise SceneError("rrd", str(path), "cannot be written: its folder does not exist")
     recording = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
     bp = blueprint()
     sinks = []
@@ -271,5 +276,8 @@ def open_recording(
         sinks.append(rr.GrpcSink())
     if not sinks:
         raise ValueError("no Rerun sink: give a file, spawn or connect")
-    recording.set_sinks(*sinks, default_blueprint=bp)
+    try:
+        recording.set_sinks(*sinks, default_blueprint=bp)
+    except RuntimeError as exc:  # Rerun's own error for a file it cannot create or a URL it cannot use
+        raise SceneError("rrd" if path else "connect", path or connect, f"cannot be used: {exc}") from None
     return recording
