@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -294,14 +294,31 @@ def cmd_figures(args: argparse.Namespace) -> int:
     return 0
 
 
+def _rows_bar(label: str) -> Callable[[int, int], None]:
+    """A progress callback (rows done, rows in all) drawing a ProgressBar from the start."""
+    bar = ProgressBar(label, delay=0.0)
+    return lambda done, total: bar(done / total if total else 1.0)
+
+
+def _dask_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
+    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+
+
+def _exaggeration_argument(p: argparse.ArgumentParser) -> None:
+    from .viz.rerun_views import DEFAULT_EXAGGERATION
+
+    p.add_argument("--exaggeration", type=float, default=DEFAULT_EXAGGERATION,
+                   help="displacement factor in the 3-D chain view")  # fmt: skip
+
+
 def cmd_sweep(args: argparse.Namespace) -> int:
     from .sweep import load_sweep, run_sweep
 
     sweep = load_sweep(args.sweep)
     out = args.out or str(Path(args.sweep).with_suffix(".parquet"))
-    bar = ProgressBar(f"sweep {Path(args.sweep).name}", delay=0.0)
     report = run_sweep(sweep, out, scheduler=args.scheduler, workers=args.workers,
-                       progress=lambda done, total: bar(done / total if total else 1.0))  # fmt: skip
+                       progress=_rows_bar(f"sweep {Path(args.sweep).name}"))  # fmt: skip
     print(f"sweep {args.sweep}: {len(sweep.rows)} rows, {report.skipped} already done, {report.ran} run "
           f"({report.failed} failed) in {report.wall_time:.1f} s -> {out}")  # fmt: skip
     for row in report.rows:
@@ -315,9 +332,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 def cmd_report(args: argparse.Namespace) -> int:
     from .report import paper_report
 
-    bar = ProgressBar("regime map", delay=0.0)
-    path = paper_report(args.out, workers=args.workers, scheduler=args.scheduler,
-                        progress=lambda done, total: bar(done / total if total else 1.0))  # fmt: skip
+    path = paper_report(args.out, workers=args.workers, scheduler=args.scheduler, progress=_rows_bar("regime map"))
     print(f"wrote {path} and its figures")
     return 0
 
@@ -325,9 +340,7 @@ def cmd_report(args: argparse.Namespace) -> int:
 def cmd_regime_map(args: argparse.Namespace) -> int:
     from .report import regime_map, regime_table
 
-    bar = ProgressBar("regime map", delay=0.0)
-    rows, files = regime_map(args.out, workers=args.workers, scheduler=args.scheduler,
-                             progress=lambda done, total: bar(done / total if total else 1.0))  # fmt: skip
+    rows, files = regime_map(args.out, workers=args.workers, scheduler=args.scheduler, progress=_rows_bar("regime map"))
     print(regime_table(rows))
     for path in files:
         print(f"wrote {path}")
@@ -394,7 +407,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--rerun", metavar="FILE.rrd", help="log waveforms, spectra and the chain for the Rerun viewer")
     p.add_argument("--rerun-spawn", action="store_true", help="open a local Rerun viewer (when installed)")
     p.add_argument("--rerun-connect", metavar="URL", help="stream to a running Rerun viewer")
-    p.add_argument("--exaggeration", type=float, default=50.0, help="displacement factor in the 3-D chain view")
+    _exaggeration_argument(p)
 
     p.add_argument(
         "--discoverable",
@@ -406,27 +419,24 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", help="run a sweep of scenes on Dask, results in Parquet")
     p.add_argument("sweep", metavar="SWEEP.yaml")
     p.add_argument("--out", metavar="RESULTS.parquet", help="default: SWEEP.parquet beside the sweep file")
-    p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
-    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    _dask_arguments(p)
     p.set_defaults(func=cmd_sweep)
 
     p = sub.add_parser("regime-map", help="which chains lock into impulse trains, and at what drive (a sweep)")
     p.add_argument("--out", required=True, metavar="DIR")
-    p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
-    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    _dask_arguments(p)
     p.set_defaults(func=cmd_regime_map)
 
     p = sub.add_parser("report", help="reports: `report paper` reproduces the paper's analyses")
     p.add_argument("which", choices=["paper"])
     p.add_argument("--out", required=True, metavar="DIR")
-    p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
-    p.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    _dask_arguments(p)
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("view", help="turn a recorded session into Rerun views (.rrd)")
     p.add_argument("session", metavar="SESSION.mcap")
     p.add_argument("--out", required=True, metavar="SESSION.rrd")
-    p.add_argument("--exaggeration", type=float, default=50.0, help="displacement factor in the 3-D chain view")
+    _exaggeration_argument(p)
     p.set_defaults(func=cmd_view)
 
     p = sub.add_parser("figures", help="static PNG figures of a scene (simulated) or a session")

@@ -264,26 +264,21 @@ def run_sweep(
     from dask.distributed import Client, LocalCluster, as_completed
 
     started = time.perf_counter()
-    previous = {r["row_id"]: r for r in read_results(out)}
-    results: dict[str, dict] = {rid: r for rid, r in previous.items() if r.get("status") == "ok"}
-    todo = []
-    for overrides in sweep.rows:
-        full = {**sweep.fixed, **overrides}
-        rid = row_id(full)
-        if rid not in results:
-            todo.append((rid, overrides, full))
-    skipped = len(sweep.rows) - len(todo)
+    results: dict[str, dict] = {r["row_id"]: r for r in read_results(out) if r.get("status") == "ok"}
+    rows = [{**sweep.fixed, **r} for r in sweep.rows]  # every row's overrides, fixed ones included
+    order = [row_id(r) for r in rows]
+    todo = [(rid, r) for rid, r in zip(order, rows, strict=True) if rid not in results]
+    skipped = len(rows) - len(todo)
     # Rows that fail the scene checks are recorded here; the rest go to the workers.
     runnable = []
-    for rid, overrides, full in todo:
+    for rid, overrides in todo:
         try:
-            scene_for_row(sweep.base, full)
+            scene_for_row(sweep.base, overrides)
         except SceneError as exc:
-            results[rid] = _row(rid, full, "failed", f"scene error: {exc}")
+            results[rid] = _row(rid, overrides, "failed", f"scene error: {exc}")
             continue
-        runnable.append((rid, overrides, full))
+        runnable.append((rid, overrides))
     chunks = [runnable[i : i + sweep.batch] for i in range(0, len(runnable), sweep.batch)]
-    order = [row_id({**sweep.fixed, **r}) for r in sweep.rows]
 
     def save() -> None:
         write_results(out, [results[rid] for rid in order if rid in results])
@@ -300,18 +295,17 @@ def run_sweep(
             cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                                    dashboard_address=None, silence_logs=50)  # fmt: skip
             client = Client(cluster)
-        futures = {client.submit(run_rows, sweep.base, [(rid, full) for rid, _, full in chunk], pure=False): chunk
-                   for chunk in chunks}  # fmt: skip
+        futures = {client.submit(run_rows, sweep.base, chunk, pure=False): chunk for chunk in chunks}
         last_save = time.perf_counter()
         try:
             for future in as_completed(futures):
                 chunk = futures[future]
                 try:
-                    rows = future.result()
+                    finished = future.result()
                 except Exception as exc:  # noqa: BLE001 - a lost worker or a bug: record it, go on
-                    rows = [_row(rid, full, "failed", f"task failed: {type(exc).__name__}: {exc}")
-                            for rid, _, full in chunk]  # fmt: skip
-                for (rid, _overrides, _full), row in zip(chunk, rows, strict=True):
+                    finished = [_row(rid, overrides, "failed", f"task failed: {type(exc).__name__}: {exc}")
+                                for rid, overrides in chunk]  # fmt: skip
+                for (rid, _), row in zip(chunk, finished, strict=True):
                     results[rid] = row
                 done += len(chunk)
                 if progress:
@@ -328,7 +322,7 @@ def run_sweep(
             if cluster is not None:
                 cluster.close()
     save()
-    ran_rows = [results[rid] for rid, _, _ in todo if rid in results]
+    ran_rows = [results[rid] for rid, _ in todo if rid in results]
     return SweepReport(
         rows=[results[rid] for rid in order if rid in results],
         ran=len(ran_rows),

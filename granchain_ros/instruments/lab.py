@@ -204,16 +204,22 @@ def section_yaml(config: GeneratorConfig | DigitizerConfig) -> str:
     return yaml.safe_dump(asdict(config), sort_keys=False)
 
 
-def generator_from_yaml(text: str) -> GeneratorConfig:
+def _section(text: str, address: str) -> tuple[dict, str]:
+    """An `instrument_yaml` parameter as (keys, VISA library), its address replaced by `address` when given."""
     raw = dict(yaml.safe_load(text) or {})
-    library = raw.pop("visa_library", "")
-    return _generator(raw, library)
+    if address:
+        raw["address"] = address
+    return raw, raw.pop("visa_library", "")
 
 
-def digitizer_from_yaml(text: str) -> DigitizerConfig:
-    raw = dict(yaml.safe_load(text) or {})
-    library = raw.pop("visa_library", "")
-    return _digitizer(raw, library)
+def generator_from_yaml(text: str, address: str = "") -> GeneratorConfig:
+    """The generator's checked configuration from a node's `instrument_yaml` (and `resource`) parameter."""
+    return _generator(*_section(text, address))
+
+
+def digitizer_from_yaml(text: str, address: str = "") -> DigitizerConfig:
+    """The digitizer's checked configuration from a node's `instrument_yaml` (and `resource`) parameter."""
+    return _digitizer(*_section(text, address))
 
 
 def drive_amplitude(tip_amplitude: float, config: GeneratorConfig) -> float:

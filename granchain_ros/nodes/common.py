@@ -155,6 +155,17 @@ def checked(fn: Callable[..., Any], key: str, *args: Any, **kwargs: Any) -> Vali
     return lambda value: fn(value, key, *args, **kwargs)
 
 
+def backend(visa_meaning: str) -> Validator:
+    """A validator for a node's `backend` parameter: sim (the model) or visa (`visa_meaning`)."""
+
+    def check(value: Any) -> str:
+        if value not in ("sim", "visa"):
+            raise SceneError("backend", value, f"must be sim (the model) or visa ({visa_meaning})")
+        return value
+
+    return check
+
+
 def flag(key: str) -> Validator:
     """A validator for a true/false parameter."""
 

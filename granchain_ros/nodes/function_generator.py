@@ -14,21 +14,14 @@ from typing import Any
 from granchain_msgs.msg import ToneBurst
 from granchain_msgs.srv import FireBurst
 
-from ..errors import SceneError
 from ..instruments.function_generator import FunctionGenerator, SimulatedFunctionGenerator
 from ..instruments.function_generator import ToneBurst as Burst
 from ..instruments.visa import InstrumentError
 from ..validation import number, whole_number
-from .common import ERROR, OK, WARN, GranchainNode, checked, latched_qos, spin_node
+from .common import ERROR, OK, WARN, GranchainNode, backend, checked, latched_qos, spin_node
 from .convert import stamp
 
 BURST_TOPIC = "/function_generator/burst"
-
-
-def _backend(value: Any) -> str:
-    if value not in ("sim", "visa"):
-        raise SceneError("backend", value, "must be sim (the model) or visa (a real generator)")
-    return value
 
 
 class FunctionGeneratorNode(GranchainNode):
@@ -59,7 +52,7 @@ class FunctionGeneratorNode(GranchainNode):
             checked(number, "fire_at", "s", -1.0, 10.0, low_open=False),
             "simulated time of the first trigger [s]; < 0: wait for ~/fire",
         )
-        backend = self.parameter("backend", "sim", _backend, "sim: the model; visa: a real generator")
+        choice = self.parameter("backend", "sim", backend("a real generator"), "sim: the model; visa: a real one")
         self.parameter("resource", "", lambda v: str(v), "VISA address of the real generator")
         self.parameter("instrument_yaml", "", lambda v: str(v), "function_generator section of lab.yaml")
         self.freeze("backend", "resource", "instrument_yaml")
@@ -67,8 +60,8 @@ class FunctionGeneratorNode(GranchainNode):
         self.create_service(FireBurst, "/function_generator/fire", self._on_fire)
         self._fired = 0
         self.fault: str | None = None
-        self.generator: FunctionGenerator | None = SimulatedFunctionGenerator() if backend == "sim" else None
-        if backend == "visa" and not self._connect():
+        self.generator: FunctionGenerator | None = SimulatedFunctionGenerator() if choice == "sim" else None
+        if choice == "visa" and not self._connect():
             return
         if fire_at >= 0.0:
             self.fire(fire_at)
@@ -80,14 +73,10 @@ class FunctionGeneratorNode(GranchainNode):
 
     def _connect(self) -> bool:
         """Open the real generator named by the parameters; a fault is reported, not raised."""
-        from dataclasses import replace
-
         from ..instruments.lab import generator_from_yaml
         from ..instruments.rig import open_generator
 
-        config = generator_from_yaml(self._value("instrument_yaml"))
-        if self._value("resource"):
-            config = replace(config, address=self._value("resource"))
+        config = generator_from_yaml(self._value("instrument_yaml"), self._value("resource"))
         try:
             self.generator = open_generator(config)
         except InstrumentError as exc:

@@ -29,23 +29,17 @@ from ..instruments.visa import InstrumentError
 from ..physics.scene import VibrometerSettings
 from ..validation import number, whole_number
 from .chain import STATE_TOPIC
-from .common import ERROR, OK, GranchainNode, checked, clock_qos, flag, latched_qos, spin_node, stream_qos
+from .common import ERROR, OK, GranchainNode, backend, checked, clock_qos, flag, latched_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
+from .function_generator import BURST_TOPIC
 
 CHANNELS = ("input", "output")
-BURST_TOPIC = "/function_generator/burst"
 #: Samples per published block of a measured record.
 MEASURED_BLOCK = 65536
 
 
 def channel_topic(channel: str) -> str:
     return f"/vibrometer/{channel}/velocity"
-
-
-def _backend(value: Any) -> str:
-    if value not in ("sim", "visa"):
-        raise SceneError("backend", value, "must be sim (the virtual vibrometer) or visa (a digitizer)")
-    return value
 
 
 def _non_negative(key: str, unit: str, high: float):  # noqa: ANN202
@@ -62,7 +56,9 @@ class VibrometerNode(GranchainNode):
         self.parameter("seed", 0, checked(whole_number, "seed", 0, 2**63 - 1), "noise seed")
         self.parameter("range", 2.0, checked(number, "range", "m/s", 0.0, 1.0e4), "full scale +/- [m/s]")
         self.parameter("bits", 0, checked(whole_number, "bits", 0, 32), "digitiser bits; 0: no quantisation")
-        backend = self.parameter("backend", "sim", _backend, "sim: the virtual vibrometer; visa: a digitizer")
+        choice = self.parameter(
+            "backend", "sim", backend("a digitizer"), "sim: the virtual vibrometer; visa: a digitizer"
+        )
         self.parameter("resource", "", lambda v: str(v), "VISA address of the digitizer")
         self.parameter("instrument_yaml", "", lambda v: str(v), "digitizer section of lab.yaml")
         self.parameter("scene_yaml", "", lambda v: str(v), "scene for a simulated digitizer")
@@ -78,7 +74,7 @@ class VibrometerNode(GranchainNode):
         self.fault: str | None = None
         self.digitizer: Digitizer | None = None
         self.records = 0
-        if backend == "visa":
+        if choice == "visa":
             self._trigger_time = 0.0
             self._clock_pub = self.create_publisher(Clock, "/clock", clock_qos())
             self.create_subscription(ToneBurst, BURST_TOPIC, self._on_burst, latched_qos())
@@ -90,15 +86,11 @@ class VibrometerNode(GranchainNode):
 
     # -- backend visa: a digitizer -----------------------------------------------------------
     def _open_digitizer(self) -> None:
-        from dataclasses import replace
-
         from ..instruments.lab import digitizer_from_yaml
         from ..instruments.rig import open_digitizer
         from ..physics.scene import scene_from_dict, yaml_load
 
-        config = digitizer_from_yaml(self.get_parameter("instrument_yaml").value)
-        if self.get_parameter("resource").value:
-            config = replace(config, address=self.get_parameter("resource").value)
+        config = digitizer_from_yaml(self.get_parameter("instrument_yaml").value, self.get_parameter("resource").value)
         scene_yaml = self.get_parameter("scene_yaml").value
         scene = scene_from_dict(yaml_load(scene_yaml)) if scene_yaml else None
         self.config = config

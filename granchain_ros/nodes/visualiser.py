@@ -39,6 +39,13 @@ def spectrum_summary(msg: Spectrum) -> str:
             f"impulse period {msg.impulse_period * 1e6:.2f} us, window {msg.window_duration * 1e6:.1f} us")  # fmt: skip
 
 
+def chain_arrays(msg: ChainState) -> tuple[Any, Any, Any]:
+    """Displacement, velocity (T x N) [m, m/s] and contact forces (T x N+1) [N] of a chain-state block (views)."""
+    n, k = msg.spheres, msg.samples
+    return (from_field(msg.displacement).reshape(k, n), from_field(msg.velocity).reshape(k, n),
+            from_field(msg.contact_force).reshape(k, n + 1))  # fmt: skip
+
+
 def log_message(views: RunViews, topic: str, msg: Any) -> None:
     """Log one message of a viewed topic."""
     if isinstance(msg, WaveformBlock):
@@ -49,10 +56,7 @@ def log_message(views: RunViews, topic: str, msg: Any) -> None:
         views.spectrum(end, from_field(msg.frequencies), from_field(msg.amplitudes), from_field(msg.line_frequencies),
                        from_field(msg.line_amplitudes), spectrum_summary(msg))  # fmt: skip
     elif isinstance(msg, ChainState):
-        n, k = msg.spheres, msg.samples
-        views.chain(seconds(msg.header.stamp), msg.sample_rate, msg.radius,
-                    from_field(msg.displacement).reshape(k, n), from_field(msg.velocity).reshape(k, n),
-                    from_field(msg.contact_force).reshape(k, n + 1))  # fmt: skip
+        views.chain(seconds(msg.header.stamp), msg.sample_rate, msg.radius, *chain_arrays(msg))
 
 
 class VisualiserNode(GranchainNode):
@@ -133,16 +137,21 @@ def _session_messages(path: str) -> Any:
         yield topic, deserialize_message(data, VIEWED_TOPICS[topic])
 
 
-def view_session(path: str, out: str, exaggeration: float = DEFAULT_EXAGGERATION) -> RunViews:
-    """Turn a recorded (or replayed) session into the visualiser's views in `out` (.rrd), through `log_message`."""
+def _session_scene(path: str) -> Any:
+    """The scene stored in a session file (None when it holds none)."""
     from ..io.mcap_session import inspect_session
     from ..physics.scene import scene_from_dict, yaml_load
 
-    summary = inspect_session(path)
+    stored = inspect_session(path).scene
+    return scene_from_dict(yaml_load(stored)) if stored else None
+
+
+def view_session(path: str, out: str, exaggeration: float = DEFAULT_EXAGGERATION) -> RunViews:
+    """Turn a recorded (or replayed) session into the visualiser's views in `out` (.rrd), through `log_message`."""
+    scene = _session_scene(path)
     recording = open_recording(out)
     views = RunViews(recording, exaggeration)
-    if summary.scene:
-        scene = scene_from_dict(yaml_load(summary.scene))
+    if scene is not None:
         views.describe(scene.name, scene.spheres, [f"from session {path}"])
     for topic, msg in _session_messages(path):
         log_message(views, topic, msg)
@@ -155,12 +164,9 @@ def session_data(path: str) -> Any:
     """The figures' `RunData` from a session: its vibrometer channels and chain states."""
     import numpy as np
 
-    from ..io.mcap_session import inspect_session
-    from ..physics.scene import scene_from_dict, yaml_load
     from ..viz.figures import RunData
 
-    summary = inspect_session(path)
-    scene = scene_from_dict(yaml_load(summary.scene)) if summary.scene else None
+    scene = _session_scene(path)
     blocks: dict[str, list] = {"input": [], "output": [], "chain": []}
     start, rate, chain_start, chain_rate = None, None, None, None
     for topic, msg in _session_messages(path):
@@ -170,10 +176,7 @@ def session_data(path: str) -> Any:
             if channel == "output" and start is None:
                 start, rate = seconds(msg.header.stamp), msg.sample_rate
         elif isinstance(msg, ChainState):
-            n, k = msg.spheres, msg.samples
-            blocks["chain"].append((from_field(msg.displacement).reshape(k, n).copy(),
-                                    from_field(msg.velocity).reshape(k, n).copy(),
-                                    from_field(msg.contact_force).reshape(k, n + 1).copy(), msg.radius))  # fmt: skip
+            blocks["chain"].append((*(a.copy() for a in chain_arrays(msg)), msg.radius))
             if chain_start is None:
                 chain_start, chain_rate = seconds(msg.header.stamp), msg.sample_rate
     if not blocks["output"]:
