@@ -36,7 +36,7 @@ from .analysis.spectrum import amplitude_spectrum, spectral_lines
 from .errors import SceneError
 from .outputs import write_atomic
 from .physics import EFFECTS, Scene, load_scene
-from .physics.stability import YIELD_STRENGTH
+from .physics.materials import MATERIALS
 from .sweep import Sweep, parse_sweep, run_sweep
 
 
@@ -857,7 +857,8 @@ def paper_report(
         "## Yield: the built-in drives are past the range of Hertz's elastic law",
         "",
         "Peak contact pressure p0 = (2 E*/pi) sqrt(delta/R*) against the onset of yield (1.6 Y: chrome steel",
-        f"Y = {YIELD_STRENGTH['chrome_steel'] / 1e9:g} GPa, acrylic Y = {YIELD_STRENGTH['acrylic'] / 1e9:g} GPa), "
+        f"Y = {MATERIALS['chrome_steel'].yield_strength / 1e9:g} GPa, "
+        f"acrylic Y = {MATERIALS['acrylic'].yield_strength / 1e9:g} GPa), "
         "per contact type, as `physics.stability.hertz_flags` computes them",
         "(`granchain simulate` warns with the same numbers). Past the onset the contact deforms plastically and",
         "Eq. 2 overstates the force; the elastic model is used there all the same.",

@@ -1,7 +1,7 @@
 """Many scenes in one numba call: the velocity-Verlet chain for a batch of scenes, for sweeps.
 
 Each scene keeps its own chain length, time step, duration, output decimation, stiffnesses,
-static overlaps, damping and drive (the closed form of `drive.drive_steps`, evaluated inside,
+static overlaps, damping, plastic constants and history, holder and drive (the closed form of `drive.drive_steps`, evaluated inside,
 a chunk of steps at a time, as the single-scene kernel does). Scenes are grouped by effect
 set, and each group runs in one call of a kernel compiled for that set (the same
 `verlet_steps` as the single-scene kernels, with the flags as compile-time constants), with
@@ -21,9 +21,9 @@ from typing import Callable
 import numpy as np
 from numba import njit, prange
 
-from .contact import KernelChain, chain_constants
+from .contact import PLASTIC_ROWS, KernelChain, chain_constants
 from .drive import SCHEDULE_COLUMNS, drive_at, drive_steps
-from .kernels import CHUNK_STEPS, accelerations, contact_forces, verlet_steps
+from .kernels import CHUNK_STEPS, KernelEffects, accelerations, contact_forces, kernel_effects, verlet_steps
 from .scene import Scene
 from .solver import Solver
 
@@ -41,28 +41,38 @@ class BatchOutput:
 
 
 @cache
-def batch_kernel(damping: bool, precompression: bool) -> Callable:
-    """Compiled batch integrator for one effect set.
+def batch_kernel(
+    damping: bool,
+    precompression: bool,
+    nontensile_damping: bool = False,
+    plasticity: bool = False,
+    holder_friction: bool = False,
+) -> Callable:
+    """Compiled batch integrator for one effect set (flags in KERNEL_EFFECTS order).
 
-    run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite)
-    integrates scene s of the batch from rest for steps[s] steps, writing every every[s]-th
+    run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite, plastic,
+    holder) integrates scene s of the batch from rest for steps[s] steps, writing every every[s]-th
     step (and t = 0) into row s of the out_* arrays. k, d0 are padded (S, Nmax+1); schedules
-    (S, 1, SCHEDULE_COLUMNS) holds each scene's drive (`Horn.schedule`).
+    (S, 1, SCHEDULE_COLUMNS) holds each scene's drive (`Horn.schedule`); plastic (S, PLASTIC_ROWS,
+    Nmax+1) each scene's plastic constants and history at rest (`ChainConstants.plastic_constants`:
+    each scene moves its own copy), holder (S, 3) each scene's `KernelChain.holder`.
     """
-    DAMPING = damping
-    PRECOMPRESSION = precompression
+    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-    def run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite):  # compiled
+    def run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite, plastic,
+            holder):  # compiled  # fmt: skip
         for s in prange(spheres.shape[0]):
             n = spheres[s]
             u, v, a, force = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n + 1)
             horn_u, horn_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
             ks, d0s, lam_s, inv_m_s, h = k[s, : n + 1], d0[s, : n + 1], lam[s], inv_m[s], dt[s]
+            plastic_s, holder_s = plastic[s, :, : n + 1].copy(), holder[s].copy()
             schedule = schedules[s]
             hu, hv = drive_at(0.0, schedule)
-            contact_forces(DAMPING, PRECOMPRESSION, u, v, a, hu, hv, KernelChain(ks, d0s, lam_s, inv_m_s), 0.0, force)
-            accelerations(force, inv_m_s, a)
+            chain = KernelChain(ks, d0s, lam_s, inv_m_s, plastic_s, holder_s)
+            contact_forces(EFFECTS, u, v, a, hu, hv, chain, 0.0, force, True)
+            accelerations(EFFECTS, force, v, chain, a)
             out_horn[s, 0], out_first[s, 0], out_last[s, 0] = hv, v[0], v[n - 1]
             written = 1
             until_record = every[s]
@@ -73,8 +83,8 @@ def batch_kernel(damping: bool, precompression: bool) -> Callable:
                 i = 0
                 while i < count:
                     m = min(until_record, count - i)
-                    verlet_steps(DAMPING, PRECOMPRESSION, u, v, a, force, horn_u, horn_v, i, i + m, ks, d0s, lam_s,
-                                 inv_m_s, h)  # fmt: skip
+                    verlet_steps(EFFECTS, u, v, a, force, horn_u, horn_v, i, i + m, ks, d0s, lam_s, inv_m_s, h,
+                                 plastic_s, holder_s)  # fmt: skip
                     i += m
                     until_record -= m
                     if until_record == 0:
@@ -102,9 +112,9 @@ def simulate_batch(scenes: list[Scene], solvers: list[Solver] | None = None) -> 
     for scene, solver in zip(scenes, solvers, strict=True):
         if solver.method != "verlet":
             raise ValueError(f"{scene.name}: the batch kernel integrates with verlet, not {solver.method}")
-    groups: dict[tuple[bool, bool], list[int]] = {}
+    groups: dict[KernelEffects, list[int]] = {}
     for i, scene in enumerate(scenes):
-        groups.setdefault((scene.has("contact_damping"), scene.has("precompression")), []).append(i)
+        groups.setdefault(kernel_effects(scene), []).append(i)
     results: list[BatchOutput | None] = [None] * len(scenes)
     for flags, members in groups.items():
         batch = [(scenes[i], solvers[i]) for i in members]
@@ -113,7 +123,7 @@ def simulate_batch(scenes: list[Scene], solvers: list[Solver] | None = None) -> 
     return results  # type: ignore[return-value]
 
 
-def _run_group(flags: tuple[bool, bool], members: list[tuple[Scene, Solver]]) -> list[BatchOutput]:
+def _run_group(flags: KernelEffects, members: list[tuple[Scene, Solver]]) -> list[BatchOutput]:
     scenes = [scene for scene, _ in members]
     grids = [scene.time_grid(solver) for scene, solver in members]
     count = len(scenes)
@@ -125,17 +135,21 @@ def _run_group(flags: tuple[bool, bool], members: list[tuple[Scene, Solver]]) ->
     steps = np.array([g.steps for g in grids], dtype=np.int64)
     every = np.array([g.every for g in grids], dtype=np.int64)
     schedules = np.zeros((count, 1, SCHEDULE_COLUMNS))
+    plastic, holder = np.zeros((count, PLASTIC_ROWS, nmax + 1)), np.ones((count, 3))
     for i, scene in enumerate(scenes):
         c = chain_constants(scene)
         n = scene.spheres
         k[i, : n + 1], d0[i, : n + 1] = c.stiffness, c.static_overlap
+        chain = c.arrays()
+        plastic[i, :, : n + 1], holder[i] = chain.plastic, chain.holder
         lam[i], inv_m[i], dt[i] = c.damping, 1.0 / c.mass, grids[i].dt
         schedules[i] = scene.horn().schedule()
     samples = steps // every + 1
     width = int(samples.max())
     out_horn, out_first, out_last = (np.zeros((count, width)) for _ in range(3))
     finite = np.zeros(count, dtype=np.bool_)
-    batch_kernel(*flags)(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite)
+    batch_kernel(*flags)(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite,
+                         plastic, holder)  # fmt: skip
     results = []
     for i, scene in enumerate(scenes):
         m = int(samples[i])

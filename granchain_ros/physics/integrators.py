@@ -47,7 +47,8 @@ from numba import njit
 from ..errors import SimulationError
 from .contact import chain_constants
 from .drive import drive_at, drive_steps, drive_times
-from .kernels import contact_force
+from .contact import MAX_OVERLAP, RESIDUAL_OVERLAP, YIELD_OVERLAP
+from .kernels import KernelEffects, kernel_effects, record_plastic_history, sampled_contact_terms
 from .rhs import derivative, derivative_at_tip, scipy_rhs
 from .scene import Scene
 from .solver import Solver, TimeGrid
@@ -108,10 +109,12 @@ class GeneralIntegration(Integration):
 
     def __init__(self, scene: Scene, solver: Solver, grid: TimeGrid) -> None:
         super().__init__(scene, solver, grid)
-        self.flags = (scene.has("contact_damping"), scene.has("precompression"))
+        self.flags = kernel_effects(scene)
         self.horn = scene.horn()
         self.schedule = self.horn.schedule()
-        self.chain = chain_constants(scene).arrays()
+        constants = chain_constants(scene)
+        self.chain = constants.arrays()  # its plastic history is the integration's, moved at accepted steps
+        self.output_chain = constants.arrays()  # the history as the output samples see it (`_grid_outputs`)
         n, samples = scene.spheres, grid.samples
         self.y = np.zeros(2 * n)
         self.y_out = np.empty((samples, 2 * n))  # `states` sets the rows a method could not reach to NaN
@@ -142,8 +145,8 @@ class GeneralIntegration(Integration):
         rows = slice(first, first + good)
         if good and not np.shares_memory(y, self.y_out):  # states made elsewhere (never by the methods here)
             self.y_out[rows] = y[:good]
-        _grid_outputs(*self.flags, self.y_out[rows], first, self.grid.output_interval, self.schedule, self.chain,
-                      self.force_out[rows], self.horn_u_out[rows], self.horn_v_out[rows])  # fmt: skip
+        _grid_outputs(self.flags, self.y_out[rows], first, self.grid.output_interval, self.schedule,
+                      self.output_chain, self.force_out[rows], self.horn_u_out[rows], self.horn_v_out[rows])  # fmt: skip
         block = self._view(first, first + good)
         self.samples_done += good
         if bad >= 0:
@@ -177,19 +180,18 @@ def _first_non_finite_row(y):  # noqa: ANN001, ANN202
     return -1
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def _grid_outputs(damping, precompression, y, first, h_out, schedule, chain, force, horn_u, horn_v):  # noqa: ANN001, ANN202
-    """For states y (T x 2N) at output samples first.. (t_k = k h_out): the tip and the contact forces."""
-    k, d0, lam = chain.stiffness, chain.static_overlap, chain.damping
+def _grid_outputs(effects, y, first, h_out, schedule, chain, force, horn_u, horn_v):  # noqa: ANN001, ANN202
+    """For states y (T x 2N) at output samples first.. (t_k = k h_out): the tip and the contact forces.
+
+    The contact forces are `kernels.sampled_contact_terms`' (the one contact law), with the plastic
+    history of `chain` moved from sample to sample (a plastic run's forces need fine output to resolve
+    the peaks; the integration itself moves its own history at every accepted step).
+    """
     n = force.shape[1] - 1
     drive_steps(schedule, h_out, first, y.shape[0], horn_u, horn_v)  # = drive_at(k h_out), vectorised
-    for s in range(y.shape[0]):
-        force[s, 0] = contact_force(damping, precompression, horn_u[s] - y[s, 0], horn_v[s] - y[s, n], k[0], d0[0],
-                                    lam)  # fmt: skip
-        for j in range(1, n):
-            force[s, j] = contact_force(damping, precompression, y[s, j - 1] - y[s, j], y[s, n + j - 1] - y[s, n + j],
-                                        k[j], d0[j], lam)  # fmt: skip
-        force[s, n] = contact_force(damping, precompression, y[s, n - 1], y[s, 2 * n - 1], k[n], d0[n], lam)
+    count = y.shape[0]
+    sampled_contact_terms(effects, y[:, :n], y[:, n:], horn_u, horn_v, chain, force, np.empty((count, n + 1)),
+                          np.empty(count), np.empty(count))  # fmt: skip
 
 
 def tolerances(scene: Scene, rtol: float) -> np.ndarray:
@@ -203,8 +205,12 @@ def tolerances(scene: Scene, rtol: float) -> np.ndarray:
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _rk4(damping, precompression, y, dt, first_step, steps, every, schedule, chain, out):  # noqa: ANN001, ANN202
-    """Take `steps` RK4 steps from step `first_step` (t = first_step dt); write y after each multiple of `every`."""
+def _rk4(effects, y, dt, first_step, steps, every, schedule, chain, out):  # noqa: ANN001, ANN202
+    """Take `steps` RK4 steps from step `first_step` (t = first_step dt); write y after each multiple of `every`.
+
+    With `plasticity` the history moves to each step's end state (its stages only read it): a turn from
+    loading to unloading inside a step is taken at the step's end, within one step of 1 ns.
+    """
     n2 = y.shape[0]
     force = np.zeros(chain.stiffness.shape[0])
     su = np.empty(n2 // 2)
@@ -217,18 +223,20 @@ def _rk4(damping, precompression, y, dt, first_step, steps, every, schedule, cha
     written = 0
     for s in range(first_step, first_step + steps):
         t = s * dt
-        derivative(damping, precompression, t, y, schedule, chain, force, k1, su, sv)
+        derivative(effects, t, y, schedule, chain, force, k1, su, sv)
         for i in range(n2):
             tmp[i] = y[i] + 0.5 * dt * k1[i]
-        derivative(damping, precompression, t + 0.5 * dt, tmp, schedule, chain, force, k2, su, sv)
+        derivative(effects, t + 0.5 * dt, tmp, schedule, chain, force, k2, su, sv)
         for i in range(n2):
             tmp[i] = y[i] + 0.5 * dt * k2[i]
-        derivative(damping, precompression, t + 0.5 * dt, tmp, schedule, chain, force, k3, su, sv)
+        derivative(effects, t + 0.5 * dt, tmp, schedule, chain, force, k3, su, sv)
         for i in range(n2):
             tmp[i] = y[i] + dt * k3[i]
-        derivative(damping, precompression, t + dt, tmp, schedule, chain, force, k4, su, sv)
+        derivative(effects, t + dt, tmp, schedule, chain, force, k4, su, sv)
         for i in range(n2):
             y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        if effects.plasticity:
+            record_plastic_history(effects, drive_at(t + dt, schedule)[0], y, chain)
         if (s + 1) % every == 0:
             for i in range(n2):
                 out[written, i] = y[i]
@@ -237,13 +245,19 @@ def _rk4(damping, precompression, y, dt, first_step, steps, every, schedule, cha
 
 
 @cache
-def rk4_kernel(damping: bool, precompression: bool) -> Callable:
-    """RK4 compiled for one effect set (the flags are compile-time constants, as for Verlet)."""
-    DAMPING, PRECOMPRESSION = damping, precompression
+def rk4_kernel(
+    damping: bool,
+    precompression: bool,
+    nontensile_damping: bool = False,
+    plasticity: bool = False,
+    holder_friction: bool = False,
+) -> Callable:
+    """RK4 compiled for one effect set (the flags, in KERNEL_EFFECTS order, are compile-time constants, as for Verlet)."""
+    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def run(y, dt, first_step, steps, every, schedule, chain, out):  # noqa: ANN001, ANN202
-        return _rk4(DAMPING, PRECOMPRESSION, y, dt, first_step, steps, every, schedule, chain, out)
+        return _rk4(EFFECTS, y, dt, first_step, steps, every, schedule, chain, out)
 
     return run
 
@@ -295,6 +309,7 @@ class AdaptiveRun(NamedTuple):
     clock: np.ndarray  # t, h, resume_h, rejected (0/1), t_last, h_last
     counters: np.ndarray  # accepted steps, rejected, events, evaluations, next output sample, failed (0/1)
     tips: np.ndarray  # 3 x S: the tip (displacement, velocity) at the stage times (third row) of the step tried
+    opening: np.ndarray  # N+1: delta_0j - delta_pj [m], the overlap offset at which contact j opens
 
 
 #: Stages of a step (the last one is f at the new point, FSAL) and rows of the dense output.
@@ -338,6 +353,60 @@ def _overlap(precompression, j, horn_u, y, d0, n, theta, y0, dense, levels, use_
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _closing_speed(j, horn_v, y, n, theta, y0, dense, levels, use_dense):  # noqa: ANN001, ANN202
+    """v_{j-1} - v_j [m/s] of contact j at state y (or at theta on the step's dense output), the tip at horn_v."""
+    if j == 0:
+        left = horn_v
+    elif use_dense:
+        left = _dense(theta, y0, dense, levels, n + j - 1)
+    else:
+        left = y[n + j - 1]
+    if j == n:
+        right = 0.0
+    elif use_dense:
+        right = _dense(theta, y0, dense, levels, n + j)
+    else:
+        right = y[n + j]
+    return left - right
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _plastic_turn_possible(tips, last, y, y_new, chain, n):  # noqa: ANN001, ANN202
+    """Whether a contact that may be loading past yield turns to unloading (closing speed + to -) in the step."""
+    for j in range(n + 1):
+        if _closing_speed(j, tips[1, 0], y, n, 0.0, y, y, 0, False) > 0.0 >= _closing_speed(
+            j, tips[1, last], y_new, n, 1.0, y, y, 0, False
+        ) and chain.plastic[YIELD_OVERLAP, j] < np.inf:
+            return True
+    return False
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _plastic_turn(precompression, t, h, y, y_new, dense, levels, tips, last, schedule, chain, n):  # noqa: ANN001, ANN202
+    """theta in (0, 1] of the step's first turn from loading to unloading of a contact past yield and past its
+    largest overlap so far (the closing speed through zero, bisected on the dense output); 2.0 if none."""
+    plastic, d0 = chain.plastic, chain.static_overlap
+    theta_event = 2.0
+    for j in range(n + 1):
+        if not (_closing_speed(j, tips[1, 0], y, n, 0.0, y, dense, levels, False) > 0.0
+                >= _closing_speed(j, tips[1, last], y_new, n, 1.0, y, dense, levels, False)):  # fmt: skip
+            continue
+        lo, hi = 0.0, 1.0
+        for _ in range(BISECTIONS):
+            mid = 0.5 * (lo + hi)
+            tip_v = drive_at(t + mid * h, schedule)[1] if j == 0 else 0.0
+            if _closing_speed(j, tip_v, y, n, mid, y, dense, levels, True) > 0.0:
+                lo = mid
+            else:
+                hi = mid
+        tip_u = drive_at(t + hi * h, schedule)[0] if j == 0 else 0.0
+        peak = _overlap(precompression, j, tip_u, y, d0, n, hi, y, dense, levels, True)
+        if peak > plastic[YIELD_OVERLAP, j] and peak > plastic[MAX_OVERLAP, j] and hi < theta_event:
+            theta_event = hi
+    return theta_event
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _fill(y_last, dense, levels, clock, counters, h_out, first, stop, out):  # noqa: ANN001, ANN202
     """Write output samples next .. stop-1 that lie inside the last accepted step, from its dense output."""
     t_last, h_last = clock[4], clock[5]
@@ -371,12 +440,12 @@ def _stage_tips(c, lo, hi, t, h, schedule, tips):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _dop853_dense(damping, precompression, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv):  # noqa: ANN001, ANN202
+def _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv):  # noqa: ANN001, ANN202
     """The 7th-order dense output of a dop853 step from t to t + h: three more stages, then its 7 rows."""
     _stage_tips(DOP853_C, DOP853_STAGES, DOP853_ALL_STAGES, t, h, schedule, tips)
     for s in range(DOP853_STAGES, DOP853_ALL_STAGES):
         _combine(DOP853_A, s, y, h, stages, tmp)
-        derivative_at_tip(damping, precompression, tips[0, s], tips[1, s], tmp, chain, force, stages[s], su, sv)
+        derivative_at_tip(effects, tips[0, s], tips[1, s], tmp, chain, force, stages[s], su, sv)
     for i in range(y.shape[0]):
         dy = y_new[i] - y[i]
         dense[0, i] = dy
@@ -390,10 +459,14 @@ def _dop853_dense(damping, precompression, t, h, y, y_new, stages, dense, tmp, s
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _adaptive(damping, precompression, high_order, run, control, schedule, chain, first, stop, out):  # noqa: ANN001, ANN202
+def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, out):  # noqa: ANN001, ANN202
     """Integrate on until output sample `stop` is written (or the end); `out` holds samples first .. stop-1.
 
-    `high_order` (a compile-time constant) picks dop853, else dopri5.
+    `high_order` (a compile-time constant) picks dop853, else dopri5. With `plasticity`, a step in which a
+    contact loaded past yield turns from loading to unloading is retried to end just past the turn (an event
+    located like the contact changes, on the closing speed), and the plastic history moves to the end of
+    each accepted step: no step's stages straddle the switch of the force law, and the history holds the
+    peak overlap to the event's resolution.
     """
     y, y_new, y_last, stages, dense, tmp = run.y, run.y_new, run.y_last, run.stages, run.dense, run.tmp
     force, su, sv, clock, stats, tips = run.force, run.su, run.sv, run.clock, run.counters, run.tips
@@ -405,12 +478,15 @@ def _adaptive(damping, precompression, high_order, run, control, schedule, chain
         min_factor, max_factor, exponent = MIN_FACTOR, MAX_FACTOR, ERROR_EXPONENT
     n2 = y.shape[0]
     n = n2 // 2
-    d0 = chain.static_overlap
+    # The overlaps as the contact events see them: a contact opens and closes where delta = delta_p (0 without
+    # plasticity), so the offset of contact j is delta_0j - delta_pj (`run.opening`, moved with the history).
+    precompression = effects.precompression or effects.plasticity
+    d0 = run.opening
     atol, rtol, h_out, t_end = control.atol, control.rtol, control.h_out, control.t_end
     h_min = 1e-9 * h_out
     if stats[4] == 0:  # a new run: the derivative at t = 0 and the t = 0 sample
         tips[0, 0], tips[1, 0] = drive_at(0.0, schedule)
-        derivative_at_tip(damping, precompression, tips[0, 0], tips[1, 0], y, chain, force, stages[0], su, sv)
+        derivative_at_tip(effects, tips[0, 0], tips[1, 0], y, chain, force, stages[0], su, sv)
         stats[3] += 1
         for i in range(n2):
             out[0, i] = y[i]
@@ -427,7 +503,7 @@ def _adaptive(damping, precompression, high_order, run, control, schedule, chain
             _combine(a, s, y, h, stages, tmp)
             if s == last:
                 y_new[:] = tmp
-            derivative_at_tip(damping, precompression, tips[0, s], tips[1, s], tmp, chain, force, stages[s], su, sv)
+            derivative_at_tip(effects, tips[0, s], tips[1, s], tmp, chain, force, stages[s], su, sv)
         stats[3] += last
         if high_order:
             err5, err3 = 0.0, 0.0
@@ -468,6 +544,13 @@ def _adaptive(damping, precompression, high_order, run, control, schedule, chain
             dense_ready = True
         if control.events and h > h_min:
             theta_event = 2.0
+            if effects.plasticity and _plastic_turn_possible(tips, last, y, y_new, chain, n):
+                if not dense_ready:
+                    _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv)
+                    stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
+                    dense_ready = True
+                theta_event = _plastic_turn(effects.precompression, t, h, y, y_new, dense, levels, tips, last,
+                                            schedule, chain, n)  # fmt: skip
             for j in range(n + 1):
                 # The tips at t and t + h are those of stages 0 and `last` (c = 0 and 1).
                 before = _overlap(precompression, j, tips[0, 0], y, d0, n, 0.0, y, dense, levels, False)
@@ -477,7 +560,7 @@ def _adaptive(damping, precompression, high_order, run, control, schedule, chain
                 # zero-overlap chatter with ever smaller steps.
                 if (before > 0.0) != (after > 0.0) and max(abs(before), abs(after)) > atol[0]:
                     if not dense_ready:
-                        _dop853_dense(damping, precompression, t, h, y, y_new, stages, dense, tmp, schedule, tips,
+                        _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips,
                                       chain, force, su, sv)  # fmt: skip
                         stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
                         dense_ready = True
@@ -511,7 +594,7 @@ def _adaptive(damping, precompression, high_order, run, control, schedule, chain
             continue
         # Accepted: keep the step's start for its dense output, fill the output grid inside (t, t + h].
         if not dense_ready and stats[4] * h_out <= t + h * (1.0 + 1e-12):
-            _dop853_dense(damping, precompression, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force,
+            _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force,
                           su, sv)  # fmt: skip
             stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
         y_last[:] = y
@@ -519,6 +602,10 @@ def _adaptive(damping, precompression, high_order, run, control, schedule, chain
         _fill(y_last, dense, levels, clock, stats, h_out, first, stop, out)
         t += h
         y[:] = y_new
+        if effects.plasticity:  # f at the new point is the same under the moved history (the force is continuous)
+            record_plastic_history(effects, tips[0, last], y, chain)
+            for j in range(n + 1):
+                d0[j] = (chain.static_overlap[j] if effects.precompression else 0.0) - chain.plastic[RESIDUAL_OVERLAP, j]
         stages[0, :] = stages[last, :]
         tips[0, 0], tips[1, 0] = tips[0, last], tips[1, last]
         stats[0] += 1
@@ -534,13 +621,13 @@ def _adaptive(damping, precompression, high_order, run, control, schedule, chain
 
 
 @cache
-def adaptive_kernel(damping: bool, precompression: bool, high_order: bool) -> Callable:
+def adaptive_kernel(effects: KernelEffects, high_order: bool) -> Callable:
     """The adaptive Dormand-Prince kernel (dop853 if `high_order`, else dopri5) compiled for one effect set."""
-    DAMPING, PRECOMPRESSION, HIGH_ORDER = damping, precompression, high_order
+    EFFECTS, HIGH_ORDER = KernelEffects(*effects), high_order
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def run(state, control, schedule, chain, first, stop, out):  # noqa: ANN001, ANN202
-        _adaptive(DAMPING, PRECOMPRESSION, HIGH_ORDER, state, control, schedule, chain, first, stop, out)
+        _adaptive(EFFECTS, HIGH_ORDER, state, control, schedule, chain, first, stop, out)
 
     return run
 
@@ -568,8 +655,9 @@ class AdaptiveIntegration(GeneralIntegration):
         self.run = AdaptiveRun(self.y, np.empty(n2), np.empty(n2), np.zeros((stages, n2)), np.zeros((rows, n2)),
                                np.empty(n2), np.zeros(scene.spheres + 1), np.empty(scene.spheres),
                                np.empty(scene.spheres), clock, np.zeros(6, dtype=np.int64),
-                               np.zeros((3, stages)))  # fmt: skip
-        self.kernel = adaptive_kernel(*self.flags, self.HIGH_ORDER)
+                               np.zeros((3, stages)),
+                               self.chain.static_overlap - self.chain.plastic[RESIDUAL_OVERLAP])  # fmt: skip
+        self.kernel = adaptive_kernel(self.flags, self.HIGH_ORDER)
 
     def states(self, first: int, count: int) -> np.ndarray:
         out = self.y_out[first : first + count]
@@ -650,10 +738,35 @@ class ScipyIntegration(GeneralIntegration):
                 continue
             if ode.status != "running":
                 break
+            t_before, y_before = ode.t, ode.y.copy()
             ode.step()
             self.dense = None
             if ode.status == "failed":
                 self.failed = True
+            elif self.flags.plasticity:
+                self._record_plastic_history(t_before, y_before)
         out[done - first :] = np.nan  # rows it could not reach
         self.steps = self.evaluations  # scipy reports no step count; evaluations are its work measure
         return out
+
+    def _record_plastic_history(self, t_before: float, y_before: np.ndarray) -> None:
+        """Move the plastic history over the step just taken: to the peak overlap of a contact whose closing speed
+        turned from + to - inside it (bisected on the step's dense output), then to the step's end. scipy's
+        steppers cannot be made to end a step at the turn, so their stages may straddle it (first order there)."""
+        ode, n = self.ode, self.scene.spheres
+        horn = self.horn.tip_motion
+
+        def closing(t: float, y: np.ndarray) -> np.ndarray:
+            tip_v = horn(np.array([t]))[1][0]
+            return np.concatenate([[tip_v], y[n:]]) - np.concatenate([y[n:], [0.0]])
+
+        turned = np.flatnonzero((closing(t_before, y_before) > 0.0) & (closing(ode.t, ode.y) <= 0.0))
+        if len(turned):
+            self.dense = ode.dense_output()
+            for j in turned:
+                lo, hi = t_before, ode.t
+                for _ in range(BISECTIONS):
+                    mid = 0.5 * (lo + hi)
+                    lo, hi = (mid, hi) if closing(mid, self.dense(mid))[j] > 0.0 else (lo, mid)
+                record_plastic_history(self.flags, horn(np.array([hi]))[0][0], self.dense(hi), self.chain)
+        record_plastic_history(self.flags, horn(np.array([ode.t]))[0][0], ode.y, self.chain)

@@ -1,11 +1,13 @@
 """Numba kernels of the chain's equations of motion (the paper's Eq. 2), one per effect set.
 
-`verlet_kernel(damping, precompression)` and `verlet_drive_kernel(damping, precompression)`
-return compiled functions specialised to the effects a scene calls for: the effect flags are
-compile-time constants of the generated closure, so a kernel compiled without
-`contact_damping` contains no damping arithmetic at all, and one without `precompression`
-adds no static overlaps. `contact_force` is the one place a contact's force is computed:
-adding an effect means adding a flag and its term there; the other effects' code is untouched.
+`verlet_kernel(*kernel_effects(scene))` and `verlet_drive_kernel(...)` (flags in the order of
+KERNEL_EFFECTS: damping, precompression, nontensile_damping, plasticity, holder_friction) return
+compiled functions specialised to the effects a scene calls for: the effect flags are
+compile-time constants of the generated closure (one `KernelEffects` tuple of booleans), so a
+kernel compiled without `contact_damping` contains no damping arithmetic at all, one without
+`precompression` adds no static overlaps, and so on. `contact_force` is the one place a
+contact's force is computed and `holder_force` the one place of the holder's: adding an effect
+means adding a flag and its term there; the other effects' code is untouched.
 `verlet_steps` is the one velocity-Verlet loop: the single-scene kernels here and the batch
 kernel (physics.batch) all take their steps with it.
 
@@ -16,8 +18,10 @@ CHUNK_STEPS steps at a time), bit for bit the numbers the arrays would hold.
 
 Contacts j = 0..N (horn/sphere 1, sphere j/sphere j+1, sphere N/wall); overlap
 delta_j = delta_0j + u_{j-1} - u_j with u_0 the horn tip and u_{N+1} = 0 (the wall);
-force F_j = k_j max(delta_j, 0)^1.5 + lambda (v_{j-1} - v_j) H(delta_j);
-sphere i feels F_{i-1} - F_i (1-based spheres), i.e. force[i] - force[i+1] (0-based).
+force F_j = k_j max(delta_j, 0)^1.5 + lambda (v_{j-1} - v_j) H(delta_j) (Thornton's elastic-plastic
+law in place of Hertz with `plasticity`, clipped at 0 with `nontensile_damping`);
+sphere i feels F_{i-1} - F_i (1-based spheres), i.e. force[i] - force[i+1] (0-based), less the
+holder's c v_i + F_c tanh(v_i / v_r) with `holder_friction`.
 The chain's constants reach the kernels as one `KernelChain` (physics.contact).
 """
 
@@ -30,16 +34,41 @@ from typing import Callable, NamedTuple
 import numpy as np
 from numba import njit
 
+from .contact import MAX_OVERLAP, PLASTIC_SLOPE, RESIDUAL_OVERLAP, UNLOADING_STIFFNESS, YIELD_FORCE, YIELD_OVERLAP
+from .contact import unloading_curve
 from .drive import drive_steps
+from .scene import Scene
 
-#: Effects that change the chain kernel (others live in the instruments).
-KERNEL_EFFECTS: tuple[str, ...] = ("contact_damping", "precompression")
+#: Effects that change the chain kernel (others live in the instruments), in the order of the kernels' flags.
+KERNEL_EFFECTS: tuple[str, ...] = ("contact_damping", "precompression", "nontensile_damping", "plasticity",
+                                   "holder_friction")  # fmt: skip
 #: Steps whose tip motion the closed-form kernels evaluate at a time (two buffers of 4 KiB: they stay in L1).
 CHUNK_STEPS = 512
 
 
+class KernelEffects(NamedTuple):
+    """The effect flags of a compiled kernel, one per `KERNEL_EFFECTS` entry. The kernel factories capture one
+    as a constant of the generated closure and pass it down, so every `if effects.x:` is decided at compile time
+    (numba folds the constant tuple's fields: the code of an effect not called for is not in the kernel)."""
+
+    contact_damping: bool = False
+    precompression: bool = False
+    nontensile_damping: bool = False
+    plasticity: bool = False
+    holder_friction: bool = False
+
+
+def kernel_effects(scene: Scene) -> KernelEffects:
+    """The kernel flags of a scene's effect set (the one place a scene's effects become compile-time flags)."""
+    return KernelEffects(*(scene.has(effect) for effect in KERNEL_EFFECTS))
+
+
 class ChainState(NamedTuple):
-    """The chain's state, advanced in place: u [m], v [m/s], a [m/s^2] (N each), contact forces [N] (N+1)."""
+    """The chain's state, advanced in place: u [m], v [m/s], a [m/s^2] (N each), contact forces [N] (N+1).
+
+    The plastic history of the contacts is part of the state too; it lives in the `KernelChain` beside it
+    (rows MAX_OVERLAP.. of `plastic`), since every kernel that reads the chain's constants reads it as well.
+    """
 
     u: np.ndarray
     v: np.ndarray
@@ -58,95 +87,215 @@ class Samples(NamedTuple):
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def contact_force(damping, precompression, approach, closing_speed, stiffness, static_overlap, damping_coefficient):  # noqa: ANN001, ANN201
-    """F_j [N] of one contact: approach u_{j-1} - u_j [m], closing speed v_{j-1} - v_j [m/s], its k_j, delta_0j, lambda.
+def contact_force_parts(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,
+                        record):  # noqa: ANN001, ANN201  # fmt: skip
+    """(F_j, its elastic part) [N] of contact j: approach u_{j-1} - u_j [m], closing speed v_{j-1} - v_j [m/s],
+    its k_j, delta_0j, lambda; `plastic` the KernelChain's plastic rows (read with `plasticity` only).
 
-    `damping` and `precompression` are the effect flags; the kernels pass compile-time
-    constants, so the terms of effects a scene does not call for are compiled away. The
-    damping term is switched by a factor, not a branch, so loops over contacts vectorise.
+    `effects` is a KernelEffects constant of the calling kernel, so the terms of effects a scene does not call
+    for are compiled away. Elastic part: Hertz k delta^1.5; with `plasticity` Thornton's contact
+    (physics.contact): linear loading past the yield overlap when delta exceeds the largest overlap so far,
+    else the Hertzian unloading curve k_p (delta - delta_p)^1.5. With `record` (a constant at each call) the
+    kernel takes a real step to this state and a loading past yield moves the history (delta*, k_p, delta_p);
+    the general integrators' stages leave it alone. The damping term, lambda dv while the contact is closed
+    (delta > delta_p), is switched by a factor, not a branch, so loops over contacts vectorise;
+    `nontensile_damping` clips the sum at 0: the contact never pulls.
     """
     d = approach
-    if precompression:
+    if effects.precompression:
         d += static_overlap
-    dp = max(d, 0.0)
-    f = stiffness * dp * math.sqrt(dp)
-    if damping:
-        f += damping_coefficient * closing_speed * (1.0 if d > 0.0 else 0.0)
+    if effects.plasticity:
+        yield_overlap = plastic[YIELD_OVERLAP, j]
+        if d > yield_overlap and d > plastic[MAX_OVERLAP, j]:
+            f = plastic[YIELD_FORCE, j] + plastic[PLASTIC_SLOPE, j] * (d - yield_overlap)
+            if record:
+                plastic[MAX_OVERLAP, j] = d
+                plastic[UNLOADING_STIFFNESS, j], plastic[RESIDUAL_OVERLAP, j] = unloading_curve(
+                    stiffness, yield_overlap, plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d)
+        else:
+            e = max(d - plastic[RESIDUAL_OVERLAP, j], 0.0)
+            f = plastic[UNLOADING_STIFFNESS, j] * e * math.sqrt(e)
+        closed = d > plastic[RESIDUAL_OVERLAP, j]
+    else:
+        dp = max(d, 0.0)
+        f = stiffness * dp * math.sqrt(dp)
+        closed = d > 0.0
+    elastic = f
+    if effects.contact_damping:
+        f += damping_coefficient * closing_speed * (1.0 if closed else 0.0)
+    if effects.nontensile_damping:
+        f = max(f, 0.0)
+    return f, elastic
+
+
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def contact_force(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,
+                  record):  # noqa: ANN001, ANN201  # fmt: skip
+    """F_j [N] of one contact (`contact_force_parts`): the one place a contact's force is computed."""
+    return contact_force_parts(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient,
+                               plastic, j, record)[0]  # fmt: skip
+
+
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def holder_force(effects, v, drag, friction, inverse_slip):  # noqa: ANN001, ANN201
+    """The holder's drag on a sphere moving at v [m/s], as the force it resists with [N] (the sphere feels minus it):
+    c v + F_c tanh(v / v_r), with `holder_friction` (else 0). tanh regularises Coulomb's sign(v) over |v| ~ v_r."""
+    if not effects.holder_friction:
+        return 0.0
+    f = drag * v
+    if friction != 0.0:
+        f += friction * math.tanh(v * inverse_slip)
     return f
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def contact_forces(damping, precompression, u, v, a, horn_u, horn_v, chain, dt_predict, out):  # noqa: ANN001, ANN201
+def contact_forces(effects, u, v, a, horn_u, horn_v, chain, dt_predict, out, record):  # noqa: ANN001, ANN201
     """Contact forces out[j] = F_j for the state (u, v, a) and the tip at (horn_u, horn_v).
 
-    Damping uses the predicted velocities v + dt_predict * a (dt_predict = 0 gives v).
+    Damping uses the predicted velocities v + dt_predict * a (dt_predict = 0 gives v); `record`: see
+    `contact_force_parts`.
     """
-    k, d0, lam = chain.stiffness, chain.static_overlap, chain.damping
+    k, d0, lam, plastic = chain.stiffness, chain.static_overlap, chain.damping, chain.plastic
     n = u.shape[0]
     p_right = v[0] + dt_predict * a[0]
-    out[0] = contact_force(damping, precompression, horn_u - u[0], horn_v - p_right, k[0], d0[0], lam)
+    out[0] = contact_force(effects, horn_u - u[0], horn_v - p_right, k[0], d0[0], lam, plastic, 0, record)
     for j in range(1, n):
         p_left, p_right = p_right, v[j] + dt_predict * a[j]
-        out[j] = contact_force(damping, precompression, u[j - 1] - u[j], p_left - p_right, k[j], d0[j], lam)
-    out[n] = contact_force(damping, precompression, u[n - 1], p_right, k[n], d0[n], lam)
+        out[j] = contact_force(effects, u[j - 1] - u[j], p_left - p_right, k[j], d0[j], lam, plastic, j, record)
+    out[n] = contact_force(effects, u[n - 1], p_right, k[n], d0[n], lam, plastic, n, record)
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def accelerations(force, inverse_mass, a):  # noqa: ANN001, ANN201
-    """a_i = (F_{i-1} - F_i) / m from the N+1 contact forces."""
+def accelerations(effects, force, v, chain, a):  # noqa: ANN001, ANN201
+    """a_i = (F_{i-1} - F_i - holder force at v_i) / m from the N+1 contact forces."""
+    inverse_mass, holder = chain.inverse_mass, chain.holder
+    drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
     for i in range(a.shape[0]):
-        a[i] = (force[i] - force[i + 1]) * inverse_mass
+        a[i] = (force[i] - force[i + 1] - holder_force(effects, v[i], drag, friction, inverse_slip)) * inverse_mass
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def verlet_steps(damping, precompression, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, inv_m, dt):  # noqa: ANN001, ANN201
+def record_plastic_history(effects, horn_u, y, chain):  # noqa: ANN001, ANN201
+    """Move the plastic history of `chain` to the state y = [u, v] (2N) with the tip at horn_u [m]: the general
+    integrators call it after each accepted step (their stages only read the history)."""
+    if not effects.plasticity:
+        return
+    k, d0, plastic = chain.stiffness, chain.static_overlap, chain.plastic
+    n = k.shape[0] - 1
+    for j in range(n + 1):
+        left = horn_u if j == 0 else y[j - 1]
+        right = 0.0 if j == n else y[j]
+        d = left - right
+        if effects.precompression:
+            d += d0[j]
+        if d > plastic[YIELD_OVERLAP, j] and d > plastic[MAX_OVERLAP, j]:
+            plastic[MAX_OVERLAP, j] = d
+            plastic[UNLOADING_STIFFNESS, j], plastic[RESIDUAL_OVERLAP, j] = unloading_curve(
+                k[j], plastic[YIELD_OVERLAP, j], plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d)
+
+
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, inv_m, dt, plastic, holder):  # noqa: ANN001, ANN201
     """Velocity-Verlet steps of the state (u, v, a, force), in place, to the tip at horn_u[s], horn_v[s], s = lo..hi-1.
 
     One pass over the chain per step: sphere j's new position, contact j's force, then
     sphere j-1's new acceleration and velocity (both its contacts are known by then). The
-    velocity-dependent damping force at t_{n+1} uses the predicted velocity v_n + dt a_n,
-    which keeps the scheme second order. The arrays are unpacked by the caller (a NamedTuple
+    velocity-dependent forces at t_{n+1} (contact damping, the holder's drag) use the predicted
+    velocity v_n + dt a_n, which keeps the scheme second order. Each step moves the plastic
+    history (`plastic`, with `plasticity`). The arrays are unpacked by the caller (a NamedTuple
     field read inside the loop would cost a reference count per step).
     """
     n = u.shape[0]
     half_dt = 0.5 * dt
     half_dt2 = 0.5 * dt * dt
+    drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
     for s in range(lo, hi):
         u_left = u[0] + (dt * v[0] + half_dt2 * a[0])
         u[0] = u_left
         p_left = v[0] + dt * a[0]
-        f_left = contact_force(damping, precompression, horn_u[s] - u_left, horn_v[s] - p_left, k[0], d0[0], lam)
+        f_left = contact_force(effects, horn_u[s] - u_left, horn_v[s] - p_left, k[0], d0[0], lam, plastic, 0, True)
         force[0] = f_left
         for j in range(1, n):
             uj = u[j] + (dt * v[j] + half_dt2 * a[j])
             u[j] = uj
             pj = v[j] + dt * a[j]
-            f = contact_force(damping, precompression, u_left - uj, p_left - pj, k[j], d0[j], lam)
+            f = contact_force(effects, u_left - uj, p_left - pj, k[j], d0[j], lam, plastic, j, True)
             force[j] = f
-            a_new = (f_left - f) * inv_m
+            a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
             v[j - 1] += half_dt * (a[j - 1] + a_new)
             a[j - 1] = a_new
             u_left, p_left, f_left = uj, pj, f
-        f = contact_force(damping, precompression, u_left, p_left, k[n], d0[n], lam)
+        f = contact_force(effects, u_left, p_left, k[n], d0[n], lam, plastic, n, True)
         force[n] = f
-        a_new = (f_left - f) * inv_m
+        a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
         v[n - 1] += half_dt * (a[n - 1] + a_new)
         a[n - 1] = a_new
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def sampled_contact_terms(effects, u, v, horn_u, horn_v, chain, force, elastic, stored, plastic_loss):  # noqa: ANN001, ANN201
+    """For output samples u, v (T x N) and the tip (T), in time order: the contact forces F [N] into force
+    (T x N+1), their elastic parts [N] into elastic (T x N+1), the elastic energy stored in the contacts [J]
+    into stored (T) and the energy the contacts have dissipated plastically since the chain was at rest [J]
+    into plastic_loss (T). The plastic history of `chain` moves sample by sample (the largest overlap seen
+    on the samples: fine output resolves the peaks).
+
+    Stored: (2/5) k_p (delta - delta_p)^2.5 per closed contact (Hertz: (2/5) k delta^2.5). Plastic loss of a
+    contact loaded to delta* past yield: the loading work (2/5) F_y delta_y + F_y (delta* - delta_y) +
+    (pi p_y R* / 2) (delta* - delta_y)^2 less what its unloading would give back, (2/5) F* (delta* - delta_p).
+    """
+    k, d0, lam, plastic = chain.stiffness, chain.static_overlap, chain.damping, chain.plastic
+    n = u.shape[1]
+    for s in range(u.shape[0]):
+        total_stored, total_loss = 0.0, 0.0
+        for j in range(n + 1):
+            left_u, left_v = (horn_u[s], horn_v[s]) if j == 0 else (u[s, j - 1], v[s, j - 1])
+            right_u, right_v = (0.0, 0.0) if j == n else (u[s, j], v[s, j])
+            f, f_el = contact_force_parts(effects, left_u - right_u, left_v - right_v, k[j], d0[j], lam, plastic, j,
+                                          True)  # fmt: skip
+            force[s, j] = f
+            elastic[s, j] = f_el
+            d = left_u - right_u + (d0[j] if effects.precompression else 0.0)
+            if effects.plasticity:
+                e = max(d - plastic[RESIDUAL_OVERLAP, j], 0.0)
+                total_stored += 0.4 * plastic[UNLOADING_STIFFNESS, j] * e * e * math.sqrt(e)
+                dy, d_max = plastic[YIELD_OVERLAP, j], plastic[MAX_OVERLAP, j]
+                if d_max > dy:
+                    f_y, slope = plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j]
+                    work = 0.4 * f_y * dy + f_y * (d_max - dy) + 0.5 * slope * (d_max - dy) ** 2
+                    f_max = f_y + slope * (d_max - dy)
+                    total_loss += work - 0.4 * f_max * (d_max - plastic[RESIDUAL_OVERLAP, j])
+            else:
+                e = max(d, 0.0)
+                total_stored += 0.4 * k[j] * e * e * math.sqrt(e)
+        stored[s] = total_stored
+        plastic_loss[s] = total_loss
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def holder_power(effects, v, chain, out):  # noqa: ANN001, ANN201
+    """out[s] = sum_i v_i (c v_i + F_c tanh(v_i / v_r)) [W]: the power the holder takes from the spheres, v (T x N)."""
+    holder = chain.holder
+    drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
+    for s in range(v.shape[0]):
+        acc = 0.0
+        for i in range(v.shape[1]):
+            acc += v[s, i] * holder_force(effects, v[s, i], drag, friction, inverse_slip)
+        out[s] = acc
+
+
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def _steps_and_record(
-    damping, precompression, state, horn_u, horn_v, count, chain, dt, until_record, every, out, written
-):  # noqa: ANN001, ANN202
+def _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, until_record, every, out, written):  # noqa: ANN001, ANN202
     """`count` steps to the tip in horn_u[:count], horn_v[:count], writing the state after every `every`-th step."""
     u, v, a, force = state.u, state.v, state.a, state.force
     k, d0, lam, inv_m = chain.stiffness, chain.static_overlap, chain.damping, chain.inverse_mass
+    plastic, holder = chain.plastic, chain.holder
     n = u.shape[0]
     out_u, out_v, out_force, out_hu, out_hv = out.u, out.v, out.force, out.horn_u, out.horn_v
     s = 0
     while s < count:
         run = min(until_record, count - s)
-        verlet_steps(damping, precompression, u, v, a, force, horn_u, horn_v, s, s + run, k, d0, lam, inv_m, dt)
+        verlet_steps(effects, u, v, a, force, horn_u, horn_v, s, s + run, k, d0, lam, inv_m, dt, plastic, holder)
         s += run
         until_record -= run
         if until_record == 0:
@@ -163,7 +312,13 @@ def _steps_and_record(
 
 
 @cache
-def verlet_kernel(damping: bool, precompression: bool) -> Callable:
+def verlet_kernel(
+    damping: bool,
+    precompression: bool,
+    nontensile_damping: bool = False,
+    plasticity: bool = False,
+    holder_friction: bool = False,
+) -> Callable:
     """Compiled velocity-Verlet block integrator for one effect set, fed the tip motion as arrays.
 
     advance(state, horn_u, horn_v, chain, dt, step0, every, out) -> samples written
@@ -172,21 +327,26 @@ def verlet_kernel(damping: bool, precompression: bool) -> Callable:
     are the tip motion at step step0 + s + 1. Each step whose index is a multiple of
     `every` is written to `out` (Samples). The state arrays are updated in place.
     """
-    # Only plain booleans are captured, so numba's on-disk cache keys stay stable.
-    DAMPING = damping
-    PRECOMPRESSION = precompression
+    # Only a tuple of plain booleans is captured, so numba's on-disk cache keys stay stable.
+    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def advance(state, horn_u, horn_v, chain, dt, step0, every, out):  # compiled by numba
         until_record = every - step0 % every  # steps until the next multiple of `every`
-        return _steps_and_record(DAMPING, PRECOMPRESSION, state, horn_u, horn_v, horn_u.shape[0], chain, dt,
-                                 until_record, every, out, 0)[1]  # fmt: skip
+        return _steps_and_record(EFFECTS, state, horn_u, horn_v, horn_u.shape[0], chain, dt, until_record, every,
+                                 out, 0)[1]  # fmt: skip
 
     return advance
 
 
 @cache
-def verlet_drive_kernel(damping: bool, precompression: bool) -> Callable:
+def verlet_drive_kernel(
+    damping: bool,
+    precompression: bool,
+    nontensile_damping: bool = False,
+    plasticity: bool = False,
+    holder_friction: bool = False,
+) -> Callable:
     """Compiled velocity-Verlet block integrator for one effect set that evaluates the drive itself.
 
     advance(state, schedule, chain, dt, step0, steps, every, out) -> samples written
@@ -194,8 +354,7 @@ def verlet_drive_kernel(damping: bool, precompression: bool) -> Callable:
     As `verlet_kernel`, with the tip at step s the closed form of `schedule` (a drive's
     `schedule()`, drive.py) at t = s dt, computed inside, CHUNK_STEPS steps at a time.
     """
-    DAMPING = damping
-    PRECOMPRESSION = precompression
+    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def advance(state, schedule, chain, dt, step0, steps, every, out):  # compiled by numba
@@ -206,8 +365,8 @@ def verlet_drive_kernel(damping: bool, precompression: bool) -> Callable:
         while done < steps:
             count = min(CHUNK_STEPS, steps - done)
             drive_steps(schedule, dt, step0 + done + 1, count, horn_u, horn_v)
-            until_record, written = _steps_and_record(DAMPING, PRECOMPRESSION, state, horn_u, horn_v, count, chain,
-                                                      dt, until_record, every, out, written)  # fmt: skip
+            until_record, written = _steps_and_record(EFFECTS, state, horn_u, horn_v, count, chain, dt, until_record,
+                                                      every, out, written)  # fmt: skip
             done += count
         return written
 

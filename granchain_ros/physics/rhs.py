@@ -2,7 +2,9 @@
 
 y = [u_1..u_N, v_1..v_N]; the horn tip is the drive's closed form at any t (`drive.drive_at` of
 the drive's schedule), the contact forces are the same `contact_forces` the Verlet kernel uses,
-with the same effect flags.
+and the holder's the same `holder_force`, with the same effect flags (a `KernelEffects`). The
+right-hand side reads the contacts' plastic history in `chain` and never moves it: the
+integrators move it after each accepted step (`kernels.record_plastic_history`).
 """
 
 from __future__ import annotations
@@ -14,21 +16,21 @@ from numba import njit
 
 from .contact import KernelChain
 from .drive import drive_at
-from .kernels import contact_forces
+from .kernels import KernelEffects, contact_forces, holder_force
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def derivative(damping, precompression, t, y, schedule, chain, force, out, u, v):  # noqa: ANN001, ANN201
+def derivative(effects, t, y, schedule, chain, force, out, u, v):  # noqa: ANN001, ANN201
     """out = dy/dt at (t, y) for the drive `schedule`; `force` receives the N+1 contact forces.
 
     u, v are scratch arrays of N (copying into scratch arrays is three times faster than slicing y for short chains).
     """
     hu, hv = drive_at(t, schedule)
-    derivative_at_tip(damping, precompression, hu, hv, y, chain, force, out, u, v)
+    derivative_at_tip(effects, hu, hv, y, chain, force, out, u, v)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def derivative_at_tip(damping, precompression, horn_u, horn_v, y, chain, force, out, u, v):  # noqa: ANN001, ANN201
+def derivative_at_tip(effects, horn_u, horn_v, y, chain, force, out, u, v):  # noqa: ANN001, ANN201
     """`derivative` with the tip given (displacement horn_u [m], velocity horn_v [m/s] at the time meant).
 
     The adaptive kernel evaluates the tip at all the stage times of a step first (independent
@@ -38,21 +40,22 @@ def derivative_at_tip(damping, precompression, horn_u, horn_v, y, chain, force, 
     for i in range(n):
         u[i] = y[i]
         v[i] = y[n + i]
-    contact_forces(damping, precompression, u, v, v, horn_u, horn_v, chain, 0.0, force)
-    inv_m = chain.inverse_mass
+    contact_forces(effects, u, v, v, horn_u, horn_v, chain, 0.0, force, False)
+    inv_m, holder = chain.inverse_mass, chain.holder
+    drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
     for i in range(n):
         out[i] = v[i]
-        out[n + i] = (force[i] - force[i + 1]) * inv_m
+        out[n + i] = (force[i] - force[i + 1] - holder_force(effects, v[i], drag, friction, inverse_slip)) * inv_m
 
 
-def scipy_rhs(schedule: np.ndarray, chain: KernelChain, flags: tuple[bool, bool]) -> Callable:
+def scipy_rhs(schedule: np.ndarray, chain: KernelChain, effects: KernelEffects) -> Callable:
     """f(t, y) for scipy's integrators (a Python callback around the compiled derivative)."""
     n = len(chain.stiffness) - 1
     force, u, v = np.zeros(n + 1), np.zeros(n), np.zeros(n)
 
     def f(t: float, y: np.ndarray) -> np.ndarray:
         out = np.empty_like(y)
-        derivative(flags[0], flags[1], t, y, schedule, chain, force, out, u, v)
+        derivative(effects, t, y, schedule, chain, force, out, u, v)
         return out
 
     return f

@@ -32,6 +32,10 @@ EFFECTS: dict[str, tuple[str, ...]] = {
     "contact_damping": ("damping",),
     "precompression": ("precompression",),
     "horn_resonance": ("horn.q_factor", "horn.resonance_frequency"),
+    # Contact effects beyond the paper (docs/scenes.md, "Contact effects beyond the paper").
+    "nontensile_damping": (),  # the contact force never pulls: max(k delta^1.5 + lambda dv, 0)
+    "plasticity": (),  # Thornton's elastic-perfectly plastic contacts; yield strengths are material keys
+    "holder_friction": ("holder.drag", "holder.friction", "holder.slip_velocity"),
     # Instrument effects of the virtual laser vibrometer (they never touch the chain kernel).
     "vibrometer_sampling": ("vibrometer.sample_rate",),
     "vibrometer_bandwidth": ("vibrometer.bandwidth",),
@@ -44,6 +48,9 @@ EFFECT_DEFAULTS: dict[str, float] = {
     "damping": 0.32,  # N s/m, Sec. III A
     "precompression": 0.012,  # N, Sec. III B
     "horn.q_factor": 40.0,  # 1
+    "holder.drag": 0.0,  # N s/m (holder_friction needs a drag or a friction above 0)
+    "holder.friction": 0.0,  # N
+    "holder.slip_velocity": 1.0e-4,  # m/s: the vibrometer's noise floor, 3-4 orders below the chain's speeds
     "vibrometer.sample_rate": 10.0e6,  # Hz, a digitiser behind the vibrometer's analogue output
     "vibrometer.bandwidth": 1.5e6,  # Hz, analogue low-pass of the velocity decoder
     "vibrometer.noise_floor": 1.0e-4,  # m/s rms over the bandwidth
@@ -66,6 +73,7 @@ _TOP_KEYS = (
     "wall",
     "precompression",
     "damping",
+    "holder",
     "effects",
     "solver",
     "duration",
@@ -105,6 +113,9 @@ class Scene:
     duration: float  # s
     output_interval: float  # s between output samples (solver.dt x output.every of the file)
     vibrometer: VibrometerSettings = field(default_factory=lambda: VibrometerSettings())
+    holder_drag: float = 0.0  # N s/m, viscous drag of the holder on each sphere (0 without holder_friction)
+    holder_friction: float = 0.0  # N, Coulomb friction of the holder on each sphere (0 without holder_friction)
+    slip_velocity: float = 1.0e-4  # m/s, v_r of the regularised Coulomb force F_c tanh(v / v_r)
     #: The solver the scene file asks for; `simulate` uses it when given none. Not part of the problem.
     default_solver: Solver = field(default_factory=Solver, compare=False)
     raw: Mapping[str, Any] = field(repr=False, compare=False, default_factory=dict)
@@ -260,7 +271,10 @@ def _material(section: Mapping[str, Any], key: str, need_density: bool) -> Mater
         ratio = _number(section["poisson_ratio"], f"{key}.poisson_ratio", "", -1.0, 0.5)
         if ratio >= 0.5:
             raise SceneError(f"{key}.poisson_ratio", section["poisson_ratio"], "must lie in (-1, 0.5)")
-    return Material(name, density, modulus, ratio)
+    strength = MATERIALS[name].yield_strength if name in MATERIALS else None
+    if section.get("yield_strength") is not None:
+        strength = _number(section["yield_strength"], f"{key}.yield_strength", "Pa", 0.0, 1.0e12)
+    return Material(name, density, modulus, ratio, strength)
 
 
 def check_vibrometer(
@@ -338,11 +352,16 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         raise SceneError("effects", effects_raw, "lists an effect twice")
     effects = frozenset(effects_raw)
 
-    chain = _section(data, "chain", ("spheres", "radius", "material", "density", "youngs_modulus", "poisson_ratio"))
-    horn = _section(
-        data, "horn", ("material", "youngs_modulus", "poisson_ratio", "drive", "q_factor", "resonance_frequency")
+    chain = _section(
+        data, "chain", ("spheres", "radius", "material", "density", "youngs_modulus", "poisson_ratio", "yield_strength")
     )
-    wall = _section(data, "wall", ("material", "youngs_modulus", "poisson_ratio"))
+    horn = _section(
+        data,
+        "horn",
+        ("material", "youngs_modulus", "poisson_ratio", "yield_strength", "drive", "q_factor", "resonance_frequency"),
+    )
+    wall = _section(data, "wall", ("material", "youngs_modulus", "poisson_ratio", "yield_strength"))
+    holder = _section(data, "holder", ("drag", "friction", "slip_velocity"), required=False)
     drive = _section(horn, "horn.drive", ("frequency", "cycles", "amplitude"))
     solver = _section(data, "solver", ("method", "dt", "rtol", "accuracy"), required=False)
     output = _section(data, "output", ("every",), required=False)
@@ -356,6 +375,7 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         "precompression": data.get("precompression"),
         "horn.q_factor": horn.get("q_factor"),
         "horn.resonance_frequency": horn.get("resonance_frequency"),
+        **{f"holder.{k}": v for k, v in holder.items()},
         **{f"vibrometer.{k}": v for k, v in vibrometer.items()},
     }
     for effect, keys in EFFECTS.items():
@@ -376,7 +396,7 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
     def effect_value(key: str, effect: str, unit: str, low: float, high: float, low_open: bool) -> float:
         if effect not in effects:
             return 0.0
-        value = given[key] if given[key] is not None else EFFECT_DEFAULTS[key]
+        value = given[key] if given.get(key) is not None else EFFECT_DEFAULTS[key]
         return _number(value, key, unit, low, high, low_open=low_open)
 
     damping = effect_value("damping", "contact_damping", "N s/m", 0.0, 1.0e6, low_open=False)
@@ -389,6 +409,14 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         )
     else:
         q_factor, resonance_frequency = math.inf, frequency
+    holder_drag = effect_value("holder.drag", "holder_friction", "N s/m", 0.0, 1.0e6, low_open=False)
+    holder_friction = effect_value("holder.friction", "holder_friction", "N", 0.0, 1.0e6, low_open=False)
+    slip_velocity = EFFECT_DEFAULTS["holder.slip_velocity"]
+    if "holder_friction" in effects:
+        slip_velocity = effect_value("holder.slip_velocity", "holder_friction", "m/s", 0.0, 1.0e3, low_open=True)
+        if holder_drag == 0.0 and holder_friction == 0.0:
+            raise SceneError("holder", holder or None, "holder_friction needs holder.drag [N s/m] or holder.friction [N] "
+                             "above 0")  # fmt: skip
 
     default_solver = solver_from_dict(solver)
     dt = default_solver.dt
@@ -412,6 +440,8 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         raw["precompression"] = precompression
     if "horn_resonance" in effects:
         raw["horn"]["q_factor"] = q_factor
+    if "holder_friction" in effects:
+        raw["holder"] = {"drag": holder_drag, "friction": holder_friction, "slip_velocity": slip_velocity}
     for effect, keys in EFFECTS.items():
         if effect.startswith("vibrometer_") and effect in effects:
             for key in keys:
@@ -433,6 +463,9 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
         duration=duration,
         output_interval=output_interval,
         vibrometer=vibrometer_settings,
+        holder_drag=holder_drag,
+        holder_friction=holder_friction,
+        slip_velocity=slip_velocity,
         default_solver=default_solver,
         raw=raw,
     )

@@ -8,9 +8,20 @@ wave meeting the horn): (2/5) k d^2.5 = (1/2) m (2 A w)^2. Velocity Verlet is st
 dt w_max < 2, RK4 for dt w_max < 2.78; a scene beyond the limit is refused with the limit
 in the message, one beyond half the limit gets a warning.
 
+With `plasticity` the overlap to expect is that of the elastic-plastic loading curve (softer past
+yield: larger), and the stiffness of the unloading from it, 1.5 k_p (delta* - delta_p)^0.5 =
+1.5 k sqrt(delta*), is the Hertz stiffness at delta*: the same w_max formula at that overlap. With
+`holder_friction` the holder adds the rate gamma = (c + F_c / v_r) / m (the drag and the largest
+slope of the regularised Coulomb force). Velocity Verlet, whose velocity-dependent forces use the
+predicted velocity v_n + dt a_n, is stable for dt gamma < 1 on pure drag and for
+dt (w_max + 2 gamma) < 2 on the damped oscillator x'' = -w^2 x - gamma x' (its amplification matrix,
+tests/test_effects.py); RK4 for dt (w_max + gamma) < 2.78. The limit is dt < bound / (w_max +
+DRAG_WEIGHT gamma).
+
 Hertz range. Hertz's law assumes small strains and elastic material: a run whose overlap
 exceeds 1% of the radius, or whose peak contact pressure p0 = (2 E*/pi) sqrt(delta/R*)
-exceeds the onset of yield of a material with a known yield strength (1.6 Y), is flagged.
+exceeds the onset of yield of a material with a known yield strength (1.6 Y), is flagged; with
+`plasticity` the yield is modelled (Thornton's contacts) and only the overlap is flagged.
 """
 
 from __future__ import annotations
@@ -23,6 +34,7 @@ from numba import njit
 
 from ..errors import SceneError
 from .contact import chain_constants, flat_contact_modulus
+from .materials import YIELD_ONSET
 from .scene import Scene
 from .solver import Solver
 
@@ -30,17 +42,8 @@ from .solver import Solver
 STABILITY_BOUND = {"verlet": 2.0, "rk4": 2.78}
 #: Largest overlap, as a fraction of the radius, where the run is taken as within Hertz theory.
 MAX_OVERLAP_FRACTION = 0.01
-#: Yield strengths [Pa] of materials that have one in the table (onset of yield at p0 = 1.6 Y).
-YIELD_STRENGTH = {
-    "chrome_steel": 2.0e9,
-    "stainless_steel": 0.5e9,
-    "brass": 0.2e9,
-    "aluminium": 0.27e9,
-    "titanium": 0.88e9,
-    "tungsten_carbide": 3.0e9,
-    "acrylic": 0.07e9,
-    "ptfe": 0.02e9,
-}
+#: Weight of the holder's rate gamma against w_max in the step limit of each fixed-step method (see above).
+DRAG_WEIGHT = {"verlet": 2.0, "rk4": 1.0}
 
 
 @dataclass(frozen=True)
@@ -48,24 +51,44 @@ class StepLimit:
     expected_overlap: float  # m
     max_angular_frequency: float  # rad/s
     dt_limit: float | None  # s; None for the adaptive methods
+    holder_rate: float = 0.0  # 1/s, gamma = (c + F_c / v_r) / m of holder_friction
 
     def describe(self) -> str:
+        holder = f", holder rate {self.holder_rate:.3g} 1/s" if self.holder_rate else ""
         return (f"stability limit dt < {self.dt_limit:.3g} s (stiffest contact at the expected overlap "
-                f"{self.expected_overlap:.3g} m: w_max = {self.max_angular_frequency:.3g} rad/s)")  # fmt: skip
+                f"{self.expected_overlap:.3g} m: w_max = {self.max_angular_frequency:.3g} rad/s{holder})")  # fmt: skip
+
+
+def hit_overlap(energy: float, stiffness: float, yield_overlap: float = math.inf) -> float:
+    """Overlap [m] at which a contact has taken up `energy` [J]: Hertz, (2/5) k d^2.5 = energy, below the yield
+    overlap; past it Thornton's loading curve, whose work is (2/5) F_y d_y (1 + 5/2 z + 15/8 z^2) at
+    d = d_y (1 + z)."""
+    hertz = (2.5 * energy / stiffness) ** 0.4 if energy > 0 else 0.0
+    if hertz <= yield_overlap:
+        return hertz
+    ratio = energy / (0.4 * stiffness * yield_overlap**2.5)
+    z = (-2.5 + math.sqrt(6.25 - 7.5 * (1.0 - ratio))) / 3.75
+    return yield_overlap * (1.0 + z)
 
 
 def step_limit(scene: Scene, solver: Solver | None = None) -> StepLimit:
     """The explicit step limit of `solver`'s method (default: the scene file's) at the largest overlap to expect."""
     solver = solver or scene.default_solver
     c = chain_constants(scene)
-    k = float(np.max(c.stiffness))
     hit_velocity = 2.0 * scene.drive.amplitude * scene.drive.angular_frequency
-    dynamic = (5.0 * c.mass * hit_velocity**2 / (4.0 * k)) ** 0.4 if hit_velocity > 0 else 0.0
-    overlap = float(np.max(c.static_overlap)) + dynamic
-    k_lin = 1.5 * k * math.sqrt(max(overlap, 1e-12 * scene.radius))
+    energy = 0.5 * c.mass * hit_velocity**2
+    yield_overlap = c.yield_overlap if c.yield_overlap is not None else np.full(len(c.stiffness), math.inf)
+    k_lin, overlap = 0.0, 0.0
+    for k, d_y, d0 in zip(c.stiffness, yield_overlap, c.static_overlap, strict=True):  # the stiffest contact wins
+        d = float(d0) + hit_overlap(energy, float(k), float(d_y))
+        k_j = 1.5 * k * math.sqrt(max(d, 1e-12 * scene.radius))
+        if k_j > k_lin:
+            k_lin, overlap = k_j, d
     w_max = 2.0 * math.sqrt(k_lin / c.mass)
+    rate = (c.holder_drag + c.holder_friction / c.slip_velocity) / c.mass  # 1/s, 0 without holder_friction
     bound = STABILITY_BOUND.get(solver.method)
-    return StepLimit(overlap, w_max, None if bound is None else bound / w_max)
+    dt_limit = None if bound is None else bound / (w_max + DRAG_WEIGHT[solver.method] * rate)
+    return StepLimit(overlap, w_max, dt_limit, rate)
 
 
 def check_step(scene: Scene, solver: Solver | None = None) -> list[str]:
@@ -94,6 +117,8 @@ def hertz_flags(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[str]:
         j = int(np.argmax(d))
         flags.append(f"overlap {peak:.3g} m at contact {j} is {100 * peak / scene.radius:.2g}% of the radius "
                      f"(Hertz theory is taken to hold up to {100 * MAX_OVERLAP_FRACTION:g}%)")  # fmt: skip
+    if scene.has("plasticity"):
+        return flags  # the yield is modelled: Thornton's contacts past the onset
     r = scene.radius
     sphere = scene.sphere_material
     contacts = [
@@ -110,11 +135,11 @@ def hertz_flags(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[str]:
             continue
         pressure = 2.0 * modulus / math.pi * math.sqrt(delta / radius)
         for material in materials:
-            strength = YIELD_STRENGTH.get(material.name)
-            if strength is not None and pressure > 1.6 * strength:
+            strength = material.yield_strength
+            if strength is not None and pressure > YIELD_ONSET * strength:
                 flags.append(f"peak contact pressure {pressure:.3g} Pa at the {label} contact exceeds the onset "
-                             f"of yield of {material.name} (1.6 x {strength:.3g} Pa): Hertz's elastic law no "
-                             "longer holds there")  # fmt: skip
+                             f"of yield of {material.name} ({YIELD_ONSET:g} x {strength:.3g} Pa): Hertz's elastic "
+                             "law no longer holds there (the plasticity effect models it)")  # fmt: skip
     return flags
 
 

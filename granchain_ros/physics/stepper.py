@@ -7,9 +7,17 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import SceneError, SimulationError
-from .contact import ChainConstants, chain_constants
+from .contact import MAX_OVERLAP, ChainConstants, chain_constants
 from .drive import Horn, HornDrive, as_schedule, schedule_motion
-from .kernels import ChainState, Samples, accelerations, contact_forces, verlet_drive_kernel, verlet_kernel
+from .kernels import (
+    ChainState,
+    Samples,
+    accelerations,
+    contact_forces,
+    kernel_effects,
+    verlet_drive_kernel,
+    verlet_kernel,
+)
 from .scene import Scene
 from .solver import Solver
 
@@ -80,10 +88,16 @@ class ChainStepper:
         self._state = ChainState(self.u, self.v, self.a, self.force)
         self.step = 0
         self.started = False
-        self._flags = (scene.has("contact_damping"), scene.has("precompression"))
+        self._flags = kernel_effects(scene)
         self._advance = verlet_kernel(*self._flags)
         self._advance_drive = verlet_drive_kernel(*self._flags)
-        self._chain = self.constants.arrays()
+        self._chain = self.constants.arrays()  # with the contacts' plastic history, which the kernels move
+
+    @property
+    def plastic_history(self) -> np.ndarray:
+        """The contacts' plastic history (3 x N+1, a view): largest overlap past yield delta* [m] (the static
+        overlap until the contact yields), unloading stiffness k_p [N/m^1.5], residual overlap delta_p [m]."""
+        return self._chain.plastic[MAX_OVERLAP:]
 
     @property
     def time(self) -> float:
@@ -92,8 +106,9 @@ class ChainStepper:
 
     def start(self, horn_u: float, horn_v: float) -> Block:
         """Set the accelerations for the tip motion at t = 0; return the t = 0 sample."""
-        contact_forces(*self._flags, self.u, self.v, self.a, float(horn_u), float(horn_v), self._chain, 0.0, self.force)
-        accelerations(self.force, self._chain.inverse_mass, self.a)
+        contact_forces(self._flags, self.u, self.v, self.a, float(horn_u), float(horn_v), self._chain, 0.0, self.force,
+                       True)  # fmt: skip
+        accelerations(self._flags, self.force, self.v, self._chain, self.a)
         self.started = True
         return Block(
             t=np.zeros(1),
@@ -115,7 +130,7 @@ class ChainStepper:
         every = self.grid.every
         # Steps in (step, step+steps] that are multiples of `every`.
         count = (self.step + steps) // every - self.step // every
-        saved = (self.u.copy(), self.v.copy(), self.a.copy(), self.force.copy(), self.step)
+        saved = self._saved()
         out = self._buffers(count)
         written = self._run(horn_u, horn_v, out)
         assert written == count
@@ -143,7 +158,7 @@ class ChainStepper:
                 out = self._buffers(count)
             elif len(out.horn_u) != count:
                 raise ValueError(f"{steps} steps from step {self.step} write {count} samples, not {len(out.horn_u)}")
-            saved = (self.u.copy(), self.v.copy(), self.a.copy(), self.force.copy(), self.step)
+            saved = self._saved()
             written = self._advance_drive(self._state, schedule, self._chain, self.grid.dt, self.step, steps,
                                           self.grid.every, out)  # fmt: skip
             assert written == count
@@ -168,10 +183,15 @@ class ChainStepper:
         return Samples(np.empty((count, n)), np.empty((count, n)), np.empty((count, n + 1)), np.empty(count),
                        np.empty(count))  # fmt: skip
 
+    def _saved(self) -> tuple:
+        """The state as (u, v, a, force, step, plastic history), copied."""
+        return (self.u.copy(), self.v.copy(), self.a.copy(), self.force.copy(), self.step, self._chain.plastic.copy())
+
     def _restore(self, saved: tuple) -> None:
-        """Put back a state saved as (u, v, a, force, step)."""
+        """Put back a state saved by `_saved`."""
         self.u[:], self.v[:], self.a[:], self.force[:] = saved[:4]
         self.step = saved[4]
+        self._chain.plastic[:] = saved[5]
 
     def _run(self, horn_u: np.ndarray, horn_v: np.ndarray, out: Samples) -> int:
         """Take len(horn_u) steps with the kernel, writing the decimated output into `out`."""
