@@ -59,6 +59,8 @@ from .tableaus import DOP853_A, DOP853_C, DOP853_D, DOP853_E3, DOP853_E5, DOPRI5
 #: MAX_ROOT_ITERATIONS; bisection would take 32).
 EVENT_RESOLUTION = 2.0**-32
 MAX_ROOT_ITERATIONS = 64
+#: A plastic contact's turn from loading to unloading (its closing speed through zero) is bisected to 2^-32 of the step.
+BISECTIONS = 32
 #: Step-size control (Hairer, Norsett, Wanner I, Sec. II.4): safety factor, bounds on the change
 #: of h per step, and the exponent -1/(q+1) of the error for an embedded estimate of order q.
 SAFETY = 0.9
