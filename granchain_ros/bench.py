@@ -507,8 +507,6 @@ def numpy_peers(scene: Scene, reference, repeats: int, emit: Emit) -> dict[str, 
 
 def effects(scene_name: str, repeats: int = 5, emit: Emit = print) -> list[dict]:
     """Cost per step of the Verlet kernel for each effect set: effects not called for cost nothing."""
-    from itertools import combinations
-
     from .physics.kernels import KERNEL_EFFECTS
 
     base = load_scene(scene_name)
@@ -519,10 +517,17 @@ def effects(scene_name: str, repeats: int = 5, emit: Emit = print) -> list[dict]
     emit("")
     emit("| effects | ns per step | x the bare kernel |")
     emit("|---|---|---|")
-    sets = [frozenset(c) for r in range(len(KERNEL_EFFECTS) + 1) for c in combinations(KERNEL_EFFECTS, r)]
+    # None, each effect alone, the paper's pair, the pair with each effect beyond the paper, and all of them
+    # (each set is a kernel of its own to compile: the 2^5 combinations would take minutes to compile).
+    paper = ("contact_damping", "precompression")
+    sets = list(dict.fromkeys([frozenset(), *(frozenset([e]) for e in KERNEL_EFFECTS), frozenset(paper),
+                               *(frozenset([*paper, e]) for e in KERNEL_EFFECTS if e not in paper),
+                               frozenset(KERNEL_EFFECTS)]))  # fmt: skip
     for effect_set in sets:
         overrides = {"effects": sorted(effect_set), "damping": None, "precompression": None, "horn.q_factor": None,
                      "output.every": 10_000_000}  # fmt: skip
+        if "holder_friction" in effect_set:  # a drag and a friction: both terms priced
+            overrides |= {"holder.drag": 0.01, "holder.friction": 1e-4}
         scene = load_scene(scene_name, overrides)
 
         def run(scene: Scene = scene) -> None:

@@ -113,6 +113,69 @@ def long_energy(method: str, setting: float) -> dict:
     }
 
 
+def horn_yield(method: str, setting: float) -> dict:
+    """plasticity with the tip at 3 um from the first cycle: the horn face and the contacts behind it yield."""
+    scene = load_scene("paper-6", {"effects": ["contact_damping", "precompression", "plasticity"],
+                                   "horn.q_factor": None, "horn.drive.amplitude": 3e-6, "duration": 40e-6,
+                                   "output.every": 1})  # fmt: skip
+    r = simulate(scene, Solver.at(method, setting, scene.output_interval))
+    b = energy_balance(r.t, r.u, r.v, r.horn_u, r.horn_v, chain_constants(scene))
+    residual_overlap = residual_overlaps(scene, r)
+    return {
+        "finite": bool(np.isfinite(r.v).all() and np.isfinite(r.u).all()),
+        "horn_residual_overlap": float(residual_overlap[0]),  # m: the horn face has yielded
+        "plastic_share": float(b.plastic[-1] / b.work[-1]),
+        "balance_error": float(np.abs(b.residual).max() / abs(b.work[-1])),
+    }
+
+
+def residual_overlaps(scene: Scene, r) -> np.ndarray:  # noqa: ANN001
+    """delta_p [m] of the N+1 contacts at the end of a run, from its output (analysis.energy's sampled history)."""
+    from .physics.contact import RESIDUAL_OVERLAP
+    from .physics.kernels import kernel_effects, sampled_contact_terms
+
+    c = chain_constants(scene)
+    chain = c.arrays()
+    count, n = r.u.shape
+    sampled_contact_terms(kernel_effects(scene), np.ascontiguousarray(r.u), np.ascontiguousarray(r.v),
+                          np.ascontiguousarray(r.horn_u), np.ascontiguousarray(r.horn_v), chain,
+                          np.empty((count, n + 1)), np.empty((count, n + 1)), np.empty(count),
+                          np.empty(count))  # fmt: skip
+    return chain.plastic[RESIDUAL_OVERLAP].copy()
+
+
+def holder_stop(method: str, setting: float) -> dict:
+    """A holder drag c = 5 m / T (T the drive period): after a 2-cycle burst the chain stops within a period."""
+    base = load_scene("paper-6")
+    period = 1.0 / base.drive.frequency
+    drag = 5.0 * chain_constants(base).mass / period  # N s/m: e^-5 of the velocity in one period
+    scene = load_scene("paper-6", {"effects": ["contact_damping", "precompression", "holder_friction"],
+                                   "horn.q_factor": None, "holder.drag": drag, "horn.drive.cycles": 2,
+                                   "duration": 2 * period + 3 * period, "output.every": 1})  # fmt: skip
+    r = simulate(scene, Solver.at(method, setting, scene.output_interval))
+    late = r.t > scene.drive.duration + period
+    return {
+        "finite": bool(np.isfinite(r.v).all()),
+        "stopped_ratio": float(np.abs(r.v[late]).max() / np.abs(r.v).max()),
+        "balance_error": balance_error(scene, r),
+    }
+
+
+def holder_friction_slow(method: str, setting: float) -> dict:
+    """Coulomb friction of the holder (1 mN, v_r = 0.1 mm/s) under one cycle of a 1 kHz drive at 1 um."""
+    scene = load_scene("paper-6", {"effects": ["contact_damping", "precompression", "holder_friction"],
+                                   "horn.q_factor": None, "holder.friction": 1e-3, "horn.drive.frequency": 1e3,
+                                   "horn.drive.cycles": 1, "horn.drive.amplitude": 1e-6, "duration": 1.2e-3,
+                                   "output.every": 10})  # fmt: skip
+    r = simulate(scene, Solver.at(method, setting, scene.output_interval))
+    b = energy_balance(r.t, r.u, r.v, r.horn_u, r.horn_v, chain_constants(scene))
+    return {
+        "finite": bool(np.isfinite(r.v).all()),
+        "peak_velocity": float(np.abs(r.v).max()),
+        "holder_share": float(b.holder[-1] / b.work[-1]),
+    }
+
+
 def table(hard: bool = False, emit: Callable[[str], None] = print) -> list[tuple[str, str, dict]]:
     """Run the cases and write case, integrator, result and the measured figures as a Markdown table."""
     cases: list[tuple[str, Callable[[str, float], dict], list[tuple[str, float]]]] = [
@@ -124,6 +187,9 @@ def table(hard: bool = False, emit: Callable[[str], None] = print) -> list[tuple
         ("two spheres", lambda m, s: few_spheres(m, s, 2), FAST_METHODS),
         ("drive 1 kHz", lambda m, s: drive_frequency(m, s, 1e3), FAST_METHODS),
         ("drive 2 MHz", lambda m, s: drive_frequency(m, s, 2e6), FAST_METHODS),
+        ("plasticity: yield at the horn face, 3 um", horn_yield, FAST_METHODS),
+        ("holder drag stopping the chain in a period", holder_stop, FAST_METHODS),
+        ("holder friction, 1 kHz drive", holder_friction_slow, FAST_METHODS),
     ]
     if hard:
         cases.append(("no damping, 10^7 steps", long_energy, FAST_METHODS))

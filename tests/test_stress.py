@@ -201,3 +201,31 @@ def test_the_scipy_peers_pass_the_other_cases_too(method, setting):
         if "balance_error" in f:
             assert f["balance_error"] < 5e-3, case
     assert figures["clatter"]["contact_changes"] > 1500 and figures["clatter"]["energy_spread"] < 1e-3
+
+
+# ----------------------------------------------------------------------------- the contact effects (issue 17)
+#: verlet and rk4 in `make test`; the adaptive pairs compile a kernel per effect set and run long: `make test-hard`.
+EFFECT_METHODS = [m if m[0] in ("verlet", "rk4") else pytest.param(*m, marks=pytest.mark.hard) for m in FAST_METHODS]
+
+
+@pytest.mark.parametrize("method, setting", EFFECT_METHODS)
+def test_plastic_yield_at_the_horn_face_under_a_3_um_drive(method, setting):
+    f = stress.horn_yield(method, setting)
+    assert f["finite"]
+    assert f["horn_residual_overlap"] > 0.0  # the horn face has yielded: a permanent dent
+    assert f["plastic_share"] > 0.01
+    assert f["balance_error"] < 5e-3
+
+
+@pytest.mark.parametrize("method, setting", EFFECT_METHODS)
+def test_holder_drag_stops_the_chain_within_a_period(method, setting):
+    f = stress.holder_stop(method, setting)
+    assert f["finite"] and f["balance_error"] < 5e-3
+    assert f["stopped_ratio"] < 0.02  # e^-5 of the speed a period after the burst, and less with the contacts'
+
+
+@pytest.mark.parametrize("method, setting", EFFECT_METHODS)
+def test_holder_friction_with_a_1_khz_drive(method, setting):
+    f = stress.holder_friction_slow(method, setting)
+    assert f["finite"] and f["peak_velocity"] > 0
+    assert f["holder_share"] > 0.01

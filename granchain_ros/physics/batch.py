@@ -1,12 +1,12 @@
 """Many scenes in one numba call: the velocity-Verlet chain for a batch of scenes, for sweeps.
 
 Each scene keeps its own chain length, time step, duration, output decimation, stiffnesses,
-static overlaps, damping, plastic constants and history, holder and drive (the closed form of `drive.drive_steps`, evaluated inside,
-a chunk of steps at a time, as the single-scene kernel does). Scenes are grouped by effect
-set, and each group runs in one call of a kernel compiled for that set (the same
-`verlet_steps` as the single-scene kernels, with the flags as compile-time constants), with
-`prange` over the scenes of the batch: in parallel when numba has more than one thread. The
-numbers are bit for bit those of `simulate` (same steps, same tip).
+static overlaps, damping, plastic constants and history, holder and drive (the closed form
+of `drive.drive_steps`, evaluated inside, a chunk of steps at a time, as the single-scene
+kernel does). Scenes are grouped by effect set, and each group runs in one call of a kernel
+compiled for that set (the same `verlet_steps` as the single-scene kernels, with the flags as
+compile-time constants), with `prange` over the scenes of the batch: in parallel when numba has
+more than one thread. The numbers are bit for bit those of `simulate` (same steps, same tip).
 
 Only the vibrometer's view is kept: the horn-tip velocity and every sphere's velocity at the
 output rate would be T x N per scene; the batch keeps the tip, sphere 1 and sphere N.

@@ -45,9 +45,8 @@ import numpy as np
 from numba import njit
 
 from ..errors import SimulationError
-from .contact import chain_constants
+from .contact import MAX_OVERLAP, RESIDUAL_OVERLAP, YIELD_OVERLAP, chain_constants
 from .drive import drive_at, drive_steps, drive_times
-from .contact import MAX_OVERLAP, RESIDUAL_OVERLAP, YIELD_OVERLAP
 from .kernels import KernelEffects, kernel_effects, record_plastic_history, sampled_contact_terms
 from .rhs import derivative, derivative_at_tip, scipy_rhs
 from .scene import Scene
@@ -111,7 +110,9 @@ class GeneralIntegration(Integration):
     rows; the blocks are views of them.
     """
 
-    def __init__(self, scene: Scene, solver: Solver, grid: TimeGrid) -> None:
+    def __init__(
+        self, scene: Scene, solver: Solver, grid: TimeGrid, initial_velocity: np.ndarray | None = None
+    ) -> None:
         super().__init__(scene, solver, grid)
         self.flags = kernel_effects(scene)
         self.horn = scene.horn()
@@ -120,7 +121,9 @@ class GeneralIntegration(Integration):
         self.chain = constants.arrays()  # its plastic history is the integration's, moved at accepted steps
         self.output_chain = constants.arrays()  # the history as the output samples see it (`_grid_outputs`)
         n, samples = scene.spheres, grid.samples
-        self.y = np.zeros(2 * n)
+        self.y = np.zeros(2 * n)  # from rest, or with the spheres' velocities [m/s] given (as ChainStepper takes them)
+        if initial_velocity is not None:
+            self.y[n:] = initial_velocity
         self.y_out = np.empty((samples, 2 * n))  # `states` sets the rows a method could not reach to NaN
         self.t_out = np.arange(samples) * grid.output_interval
         self.u_out, self.v_out = self.y_out[:, :n], self.y_out[:, n:]  # the output's u and v are views of y
@@ -150,7 +153,8 @@ class GeneralIntegration(Integration):
         if good and not np.shares_memory(y, self.y_out):  # states made elsewhere (never by the methods here)
             self.y_out[rows] = y[:good]
         _grid_outputs(self.flags, self.y_out[rows], first, self.grid.output_interval, self.schedule,
-                      self.output_chain, self.force_out[rows], self.horn_u_out[rows], self.horn_v_out[rows])  # fmt: skip
+                      self.output_chain, self.force_out[rows], self.horn_u_out[rows],
+                      self.horn_v_out[rows])  # fmt: skip
         block = self._view(first, first + good)
         self.samples_done += good
         if bad >= 0:
@@ -256,7 +260,7 @@ def rk4_kernel(
     plasticity: bool = False,
     holder_friction: bool = False,
 ) -> Callable:
-    """RK4 compiled for one effect set (the flags, in KERNEL_EFFECTS order, are compile-time constants, as for Verlet)."""
+    """RK4 compiled for one effect set (the flags, in KERNEL_EFFECTS order, compile-time constants as for Verlet)."""
     EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, error_model="numpy")
@@ -378,9 +382,12 @@ def _closing_speed(j, horn_v, y, n, theta, y0, dense, levels, use_dense):  # noq
 def _plastic_turn_possible(tips, last, y, y_new, chain, n):  # noqa: ANN001, ANN202
     """Whether a contact that may be loading past yield turns to unloading (closing speed + to -) in the step."""
     for j in range(n + 1):
-        if _closing_speed(j, tips[1, 0], y, n, 0.0, y, y, 0, False) > 0.0 >= _closing_speed(
-            j, tips[1, last], y_new, n, 1.0, y, y, 0, False
-        ) and chain.plastic[YIELD_OVERLAP, j] < np.inf:
+        if (
+            _closing_speed(j, tips[1, 0], y, n, 0.0, y, y, 0, False)
+            > 0.0
+            >= _closing_speed(j, tips[1, last], y_new, n, 1.0, y, y, 0, False)
+            and chain.plastic[YIELD_OVERLAP, j] < np.inf
+        ):
             return True
     return False
 
@@ -625,7 +632,9 @@ def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, o
         if effects.plasticity:  # f at the new point is the same under the moved history (the force is continuous)
             record_plastic_history(effects, tips[0, last], y, chain)
             for j in range(n + 1):
-                d0[j] = (chain.static_overlap[j] if effects.precompression else 0.0) - chain.plastic[RESIDUAL_OVERLAP, j]
+                d0[j] = (chain.static_overlap[j] if effects.precompression else 0.0) - chain.plastic[
+                    RESIDUAL_OVERLAP, j
+                ]
         stages[0, :] = stages[last, :]
         tips[0, 0], tips[1, 0] = tips[0, last], tips[1, last]
         stats[0] += 1
@@ -657,8 +666,10 @@ class AdaptiveIntegration(GeneralIntegration):
 
     HIGH_ORDER = False
 
-    def __init__(self, scene: Scene, solver: Solver, grid: TimeGrid) -> None:
-        super().__init__(scene, solver, grid)
+    def __init__(
+        self, scene: Scene, solver: Solver, grid: TimeGrid, initial_velocity: np.ndarray | None = None
+    ) -> None:
+        super().__init__(scene, solver, grid, initial_velocity)
         n2 = len(self.y)
         samples = grid.samples
         self.control = StepControl(
@@ -722,10 +733,12 @@ class ScipyIntegration(GeneralIntegration):
     """scipy's DOP853, LSODA or Radau on the compiled right-hand side, stepped as `solve_ivp` steps them
     (its step loop and its evaluation of t_eval from each step's dense output, kept across calls)."""
 
-    def __init__(self, scene: Scene, solver: Solver, grid: TimeGrid) -> None:
+    def __init__(
+        self, scene: Scene, solver: Solver, grid: TimeGrid, initial_velocity: np.ndarray | None = None
+    ) -> None:
         import scipy.integrate
 
-        super().__init__(scene, solver, grid)
+        super().__init__(scene, solver, grid, initial_velocity)
         rhs = scipy_rhs(self.schedule, self.chain, self.flags)
         self.evaluations = 0
 

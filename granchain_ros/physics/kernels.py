@@ -34,8 +34,15 @@ from typing import Callable, NamedTuple
 import numpy as np
 from numba import njit
 
-from .contact import MAX_OVERLAP, PLASTIC_SLOPE, RESIDUAL_OVERLAP, UNLOADING_STIFFNESS, YIELD_FORCE, YIELD_OVERLAP
-from .contact import unloading_curve
+from .contact import (
+    MAX_OVERLAP,
+    PLASTIC_SLOPE,
+    RESIDUAL_OVERLAP,
+    UNLOADING_STIFFNESS,
+    YIELD_FORCE,
+    YIELD_OVERLAP,
+    unloading_curve,
+)
 from .drive import drive_steps
 from .scene import Scene
 
@@ -87,8 +94,8 @@ class Samples(NamedTuple):
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def contact_force_parts(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,
-                        record):  # noqa: ANN001, ANN201  # fmt: skip
+def contact_force_parts(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,  # noqa: ANN001, ANN201
+                        record):  # noqa: ANN001  # fmt: skip
     """(F_j, its elastic part) [N] of contact j: approach u_{j-1} - u_j [m], closing speed v_{j-1} - v_j [m/s],
     its k_j, delta_0j, lambda; `plastic` the KernelChain's plastic rows (read with `plasticity` only).
 
@@ -111,7 +118,8 @@ def contact_force_parts(effects, approach, closing_speed, stiffness, static_over
             if record:
                 plastic[MAX_OVERLAP, j] = d
                 plastic[UNLOADING_STIFFNESS, j], plastic[RESIDUAL_OVERLAP, j] = unloading_curve(
-                    stiffness, yield_overlap, plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d)
+                    stiffness, yield_overlap, plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d
+                )
         else:
             e = max(d - plastic[RESIDUAL_OVERLAP, j], 0.0)
             f = plastic[UNLOADING_STIFFNESS, j] * e * math.sqrt(e)
@@ -129,8 +137,8 @@ def contact_force_parts(effects, approach, closing_speed, stiffness, static_over
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def contact_force(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,
-                  record):  # noqa: ANN001, ANN201  # fmt: skip
+def contact_force(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,  # noqa: ANN001, ANN201
+                  record):  # noqa: ANN001  # fmt: skip
     """F_j [N] of one contact (`contact_force_parts`): the one place a contact's force is computed."""
     return contact_force_parts(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient,
                                plastic, j, record)[0]  # fmt: skip
@@ -191,7 +199,8 @@ def record_plastic_history(effects, horn_u, y, chain):  # noqa: ANN001, ANN201
         if d > plastic[YIELD_OVERLAP, j] and d > plastic[MAX_OVERLAP, j]:
             plastic[MAX_OVERLAP, j] = d
             plastic[UNLOADING_STIFFNESS, j], plastic[RESIDUAL_OVERLAP, j] = unloading_curve(
-                k[j], plastic[YIELD_OVERLAP, j], plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d)
+                k[j], plastic[YIELD_OVERLAP, j], plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d
+            )
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")

@@ -415,8 +415,8 @@ def scene_from_dict(data: Mapping[str, Any]) -> Scene:
     if "holder_friction" in effects:
         slip_velocity = effect_value("holder.slip_velocity", "holder_friction", "m/s", 0.0, 1.0e3, low_open=True)
         if holder_drag == 0.0 and holder_friction == 0.0:
-            raise SceneError("holder", holder or None, "holder_friction needs holder.drag [N s/m] or holder.friction [N] "
-                             "above 0")  # fmt: skip
+            raise SceneError("holder", holder or None,
+                             "holder_friction needs holder.drag [N s/m] or holder.friction [N] above 0")  # fmt: skip
 
     default_solver = solver_from_dict(solver)
     dt = default_solver.dt

@@ -1,0 +1,223 @@
+"""The contact effects beyond the paper (issue 17): nontensile_damping, holder_friction, plasticity.
+
+Each against theory: a force that never pulls, the closed-form decay of a sphere under the
+holder's drag and friction, Thornton's coefficient of restitution, and the energy balance with
+the plastic and friction losses. Every integrator runs the effects it compiles in.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from granchain_ros.analysis.energy import energy_balance
+from granchain_ros.physics import integrators, stepper
+from granchain_ros.physics.contact import chain_constants
+from granchain_ros.physics.kernels import KernelEffects, contact_force
+from granchain_ros.physics.scene import load_scene
+from granchain_ros.physics.simulate import METHODS, simulate
+from granchain_ros.physics.solver import Solver
+from granchain_ros.physics.stepper import ChainStepper
+
+GENERAL = ("rk4", "dopri5", "dop853", "scipy_dop853")
+#: The effect set the general integrators are checked with (one compiled kernel per method for the tests).
+HOLDER_SET = ["contact_damping", "precompression", "nontensile_damping", "holder_friction"]
+
+
+def _run(scene, method, initial_velocity, rtol=1e-9):  # noqa: ANN001, ANN202
+    """The whole run of `scene` by `method` from u = 0 and the given sphere velocities [m/s]: (t, u, v, force)."""
+    if method == "verlet":
+        s = ChainStepper(scene, initial_velocity=initial_velocity)
+        first = s.start(0.0, 0.0)
+        steps = s.grid.steps
+        rest = s.advance(np.zeros(steps), np.zeros(steps))  # the scenes here have a still horn (amplitude 0)
+        return (np.concatenate([first.t, rest.t]), np.concatenate([first.u, rest.u]),
+                np.concatenate([first.v, rest.v]), np.concatenate([first.force, rest.force]))  # fmt: skip
+    solver = Solver(method, dt=scene.default_solver.dt, rtol=rtol)
+    grid = scene.time_grid(solver)
+    run = METHODS[method](scene, solver, grid, initial_velocity=initial_velocity)
+    block = run.advance(grid.samples)
+    return block.t, block.u, block.v, block.force
+
+
+# ----------------------------------------------------------------------------- nontensile_damping
+
+
+def test_the_nontensile_contact_force_is_never_negative():
+    """A closed contact opening fast: Hertz + damping pulls (k d^1.5 + lambda dv < 0); with nontensile_damping 0."""
+    plastic = np.zeros((6, 1))
+    k, lam, d, dv = 1.0e10, 0.32, 1.0e-9, -1.0  # N/m^1.5, N s/m, m, m/s: k d^1.5 = 3.2e-4 N < 0.32 N
+    pulling = contact_force(KernelEffects(contact_damping=True), d, dv, k, 0.0, lam, plastic, 0, False)
+    assert pulling == pytest.approx(k * d**1.5 + lam * dv)
+    assert pulling < 0.0
+    effects = KernelEffects(contact_damping=True, nontensile_damping=True)
+    assert contact_force(effects, d, dv, k, 0.0, lam, plastic, 0, False) == 0.0
+    assert contact_force(effects, d, 0.1, k, 0.0, lam, plastic, 0, False) == pytest.approx(k * d**1.5 + lam * 0.1)
+
+
+def test_simulate_paper_6_with_nontensile_damping_has_no_negative_contact_force(tmp_path):
+    """The command of issue 17 (shortened to 120 us): no negative contact force with the effect, some without."""
+    forces = {}
+    for name, effects in (("with", "[contact_damping, precompression, horn_resonance, nontensile_damping]"),
+                          ("without", "[contact_damping, precompression, horn_resonance]")):  # fmt: skip
+        out = tmp_path / f"{name}.npz"
+        done = subprocess.run(
+            [sys.executable, "-m", "granchain_ros.cli", "simulate", "paper-6", "--set", f"effects={effects}",
+             "--set", "duration=120e-6", "--out", str(out)],
+            capture_output=True, text=True, timeout=600,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        forces[name] = np.load(out)["force"]
+    assert forces["with"].min() == 0.0  # contacts open: the force is 0 there, never below
+    assert forces["without"].min() < -1e-3  # N: the damping term pulls as contacts open
+    assert forces["with"].max() > 0.1
+
+
+@pytest.mark.parametrize("method", ("verlet", *GENERAL))
+def test_every_integrator_keeps_the_driven_chain_nontensile(method):
+    """paper-3 driven (60 us) with nontensile_damping and a holder drag: no method lets a contact pull, and each
+    agrees with verlet at dt = 1 ns on the last sphere's velocity."""
+    scene = load_scene(
+        "paper-3", {"effects": HOLDER_SET, "holder.drag": 0.01, "horn.q_factor": None, "duration": 60e-6}
+    )
+    if method == "verlet":
+        r = simulate(scene)
+    else:
+        r = simulate(scene, Solver(method, dt=1e-9, rtol=1e-7))
+    assert r.error is None
+    assert r.force.min() >= 0.0
+    reference = simulate(scene)
+    scale = np.abs(reference.v).max()
+    assert scale > 0.05
+    assert np.abs(r.v - reference.v).max() < 2e-3 * scale
+
+
+# ----------------------------------------------------------------------------- holder_friction
+
+
+def _without_contact_forces(monkeypatch):  # noqa: ANN001, ANN202
+    """Contacts that carry no force (k = 0, no static overlap, no damping): a sphere moves under the holder alone."""
+    real = chain_constants
+
+    def free(scene):  # noqa: ANN001, ANN202
+        c = real(scene)
+        zero = np.zeros_like(c.stiffness)
+        return dataclasses.replace(c, stiffness=zero, static_overlap=zero, damping=0.0)
+
+    monkeypatch.setattr(stepper, "chain_constants", free)
+    monkeypatch.setattr(integrators, "chain_constants", free)
+
+
+@pytest.mark.parametrize("method", ("verlet", *GENERAL))
+def test_holder_drag_and_friction_decay_as_their_closed_form(method, monkeypatch):
+    """One sphere, no contact force, v0 = 0.1 m/s under m dv/dt = -c v - F_c tanh(v / v_r): with v >> v_r the
+    tanh is 1 (to e^-300) and v(t) = (v0 + F_c/c) exp(-c t / m) - F_c/c (integrated by hand)."""
+    _without_contact_forces(monkeypatch)
+    drag, friction, v0 = 0.16, 0.008, 0.1  # N s/m, N, m/s: F_c / c = 0.05 m/s
+    scene = load_scene("paper-3", {"chain.spheres": 1, "horn.drive.amplitude": 0.0, "effects": HOLDER_SET,
+                                   "damping": 0.0, "horn.q_factor": None, "holder.drag": drag,
+                                   "holder.friction": friction, "duration": 20e-6})  # fmt: skip
+    m = chain_constants(scene).mass
+    t, _, v, _ = _run(scene, method, np.array([v0]))
+    exact = (v0 + friction / drag) * np.exp(-drag * t / m) - friction / drag
+    assert exact[-1] > 100 * scene.slip_velocity  # still sliding fast: the closed form holds
+    assert exact[-1] < 0.25 * v0  # and the holder has taken most of it
+    tolerance = 1e-8 if method in ("verlet", "rk4") else 1e-6
+    np.testing.assert_allclose(v[:, 0], exact, rtol=0, atol=tolerance * v0)
+
+
+def test_energy_balance_with_plastic_and_friction_dissipation_within_1e_3():
+    """paper-6's 2 um burst from the first cycle (past yield) with plasticity and the holder: the horn's work equals
+    the change of mechanical energy plus the damping, plastic and holder losses to 1e-3 of the work, and both new losses
+    matter."""
+    scene = load_scene("paper-6", {"effects": ["contact_damping", "precompression", "plasticity", "holder_friction"],
+                                   "horn.q_factor": None, "holder.drag": 0.02, "holder.friction": 1e-3,
+                                   "output.every": 1, "duration": 100e-6})  # fmt: skip
+    r = simulate(scene)
+    b = energy_balance(r.t, r.u, r.v, r.horn_u, r.horn_v, chain_constants(scene))
+    work = b.work[-1]
+    assert b.plastic[-1] > 0.01 * work
+    assert b.holder[-1] > 0.01 * work
+    assert b.dissipated[-1] > 0.1 * work
+    assert np.abs(b.residual).max() < 1e-3 * work
+
+
+# ----------------------------------------------------------------------------- plasticity
+
+
+#: One chrome-steel sphere between a still horn and a chrome-steel wall, plasticity its only effect.
+SPHERE_ON_STEEL_WALL = {
+    "chain.spheres": 1,
+    "wall.material": "chrome_steel",
+    "effects": ["plasticity"],
+    "damping": None,
+    "precompression": None,
+    "horn.q_factor": None,
+    "horn.drive.amplitude": 0.0,
+}
+
+
+def thornton_restitution(ratio: float) -> float:
+    """Thornton's coefficient of restitution for V_i > V_y, ratio = V_y / V_i (C. Thornton, J. Appl. Mech. 64,
+    383-386 (1997), his closed form of e for elastic-perfectly plastic spheres):
+    e = sqrt(6 sqrt(3) / 5) sqrt(1 - ratio^2 / 6) [ratio / (ratio + 2 sqrt(6/5 - ratio^2 / 5))]^(1/4)."""
+    return (math.sqrt(6.0 * math.sqrt(3.0) / 5.0) * math.sqrt(1.0 - ratio**2 / 6.0)
+            * (ratio / (ratio + 2.0 * math.sqrt(1.2 - 0.2 * ratio**2))) ** 0.25)  # fmt: skip
+
+
+def _wall_impact(method: str, speed_ratio: float, rtol: float = 1e-9) -> tuple[float, float]:
+    """One chrome-steel sphere hitting a chrome-steel wall at speed_ratio x V_y: (e measured, e Thornton)."""
+    scene = load_scene("paper-3", {**SPHERE_ON_STEEL_WALL, "duration": 12e-6, "output.every": 1})
+    c = chain_constants(scene)
+    d_y = c.yield_overlap[1]  # m, wall contact
+    f_y = c.stiffness[1] * d_y**1.5
+    v_y = math.sqrt(2.0 * 0.4 * f_y * d_y / c.mass)  # (1/2) m V_y^2 = (2/5) F_y d_y: Hertz's work to yield
+    v_in = speed_ratio * v_y
+    t, u, v, force = _run(scene, method, np.array([v_in]), rtol)
+    wall = force[:, 1]
+    opened = np.flatnonzero((wall[:-1] > 0.0) & (wall[1:] == 0.0))
+    assert len(opened), "the sphere left the wall within the run"
+    after = opened[0] + 1  # the first sample after the impact (it then rattles between wall and horn)
+    assert (force[:after, 0] == 0.0).all()  # the horn contact stayed open: the rebound is the wall's alone
+    return -v[after, 0] / v_in, thornton_restitution(1.0 / speed_ratio)
+
+
+def test_yield_velocity_of_steel_on_steel_is_about_a_metre_a_second():
+    """Thornton's V_y = 1.56 sqrt(p_y^5 / (E*^4 rho)) (sphere on a rigid flat: (1/2) m V_y^2 = (2/5) F_y d_y with
+    1.56 = sqrt(pi^4 / 40)) against the model's d_y and F_y: ~0.84 m/s for p_y = 1.6 x 2 GPa, E* = 110 GPa."""
+    scene = load_scene("paper-3", SPHERE_ON_STEEL_WALL)
+    c = chain_constants(scene)
+    d_y = c.yield_overlap[1]
+    v_y = math.sqrt(0.8 * c.stiffness[1] * d_y**2.5 / c.mass)
+    e_star = 201e9 / (1 - 0.3**2) / 2
+    thornton = 1.56 * math.sqrt((1.6 * 2.0e9) ** 5 / (e_star**4 * 7833.0))
+    assert v_y == pytest.approx(thornton, rel=1e-3)
+    assert v_y == pytest.approx(0.84, abs=0.01)
+
+
+@pytest.mark.parametrize("speed_ratio", (1.5, 4.0, 15.0, 50.0))
+def test_verlet_restitution_of_a_sphere_on_a_wall_follows_thornton(speed_ratio):
+    e, theory = _wall_impact("verlet", speed_ratio)
+    assert theory < 0.99
+    assert e == pytest.approx(theory, rel=1e-3)
+
+
+def test_below_yield_the_impact_is_elastic():
+    e, _ = _wall_impact("verlet", 0.8)
+    assert e == pytest.approx(1.0, abs=1e-5)
+
+
+@pytest.mark.parametrize("method", ("dopri5", pytest.param("rk4", marks=pytest.mark.hard),
+                                    pytest.param("dop853", marks=pytest.mark.hard),
+                                    pytest.param("scipy_dop853", marks=pytest.mark.hard)))  # fmt: skip
+def test_general_integrators_restitution_follows_thornton(method):
+    """The adaptive methods move the history at accepted steps and end a step at the loading/unloading turn (an
+    event, as the contact changes are); scipy's steppers cannot end a step there (the history is bisected on the
+    dense output after the step)."""
+    e, theory = _wall_impact(method, 10.0, rtol=1e-9)
+    assert e == pytest.approx(theory, rel=1e-3)
