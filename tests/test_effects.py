@@ -22,6 +22,7 @@ from granchain_ros.physics.kernels import KernelEffects, contact_force
 from granchain_ros.physics.scene import load_scene
 from granchain_ros.physics.simulate import METHODS, simulate
 from granchain_ros.physics.solver import Solver
+from granchain_ros.physics.stability import step_limit
 from granchain_ros.physics.stepper import ChainStepper
 
 GENERAL = ("rk4", "dopri5", "dop853", "scipy_dop853")
@@ -129,6 +130,27 @@ def test_holder_drag_and_friction_decay_as_their_closed_form(method, monkeypatch
     assert exact[-1] < 0.25 * v0  # and the holder has taken most of it
     tolerance = 1e-8 if method in ("verlet", "rk4") else 1e-6
     np.testing.assert_allclose(v[:, 0], exact, rtol=0, atol=tolerance * v0)
+
+
+def test_verlet_under_holder_drag_is_stable_up_to_the_step_limit(monkeypatch):
+    """Velocity Verlet with the drag on the predicted velocity v_n + dt a_n: on pure drag its amplification is 1 for
+    dt gamma < 1 and grows past it (the 3 x 3 matrix of (u, v, a) has an eigenvalue 1.013 at dt gamma = 1.01); the
+    step limit of physics/stability.py, dt < 2 / (w_max + 2 gamma), is 1 / gamma there (w_max ~ 0, a still horn)."""
+    _without_contact_forces(monkeypatch)
+    dt = 1e-9
+    for rate_dt, stable in ((0.95, True), (1.1, False)):
+        scene = load_scene("paper-3", {"chain.spheres": 1, "horn.drive.amplitude": 0.0, "effects": ["holder_friction"],
+                                       "damping": None, "precompression": None, "horn.q_factor": None,
+                                       "holder.drag": 1.0, "duration": 300 * dt, "output.every": 1})  # fmt: skip
+        m = chain_constants(scene).mass
+        scene = scene.replaced({"holder.drag": rate_dt * m / dt})
+        limit = step_limit(scene, Solver("verlet", dt)).dt_limit
+        assert limit == pytest.approx(dt / rate_dt, rel=1e-3)
+        _, _, v, _ = _run(scene, "verlet", np.array([1.0]))
+        if stable:
+            assert np.abs(v).max() <= 1.0 and abs(v[-1, 0]) < 1e-6
+        else:
+            assert abs(v[-1, 0]) > 1e3
 
 
 def test_energy_balance_with_plastic_and_friction_dissipation_within_1e_3():

@@ -152,7 +152,10 @@ class ChainNode(GranchainNode):
         self._publish_clock()
         if self.stepper.step >= self.stepper.grid.steps:
             self.done = True
-            self.report(OK, "done", simulated_time=self.stepper.time, state_blocks=self._sequence)
+            # With plasticity the stepper carries each contact's history; the largest permanent dent [m] is reported.
+            plastic = self.scene.has("plasticity")
+            dent = {"residual_overlap": float(self.stepper.plastic_history[2].max())} if plastic else {}
+            self.report(OK, "done", simulated_time=self.stepper.time, state_blocks=self._sequence, **dent)
 
 
 def main(args: list[str] | None = None) -> int:
