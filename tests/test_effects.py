@@ -26,8 +26,13 @@ from granchain_ros.physics.stability import step_limit
 from granchain_ros.physics.stepper import ChainStepper
 
 GENERAL = ("rk4", "dopri5", "dop853", "scipy_dop853")
-#: The effect set the general integrators are checked with (one compiled kernel per method for the tests).
-HOLDER_SET = ["contact_damping", "precompression", "nontensile_damping", "holder_friction"]
+#: Every kernel flag on: the effect set all the tests here run with, so that each method compiles one kernel for them
+#: (an adaptive kernel takes minutes to compile on a loaded 2-core machine). A case that needs an effect out gives
+#: it a value too small to measure (NEGLIGIBLE).
+ALL_SET = ["contact_damping", "precompression", "nontensile_damping", "plasticity", "holder_friction"]
+#: No damping, a static force of 1 nN (overlap 0.5 pm against a yield overlap of 1 um) and a drag of 1 nN s/m (it
+#: takes a 1e-9 share of a sphere's speed in 4 us).
+NEGLIGIBLE = {"damping": 0.0, "precompression": 1e-9, "holder.drag": 1e-9}
 
 
 def _run(scene, method, initial_velocity, rtol=1e-9):  # noqa: ANN001, ANN202
@@ -81,11 +86,9 @@ def test_simulate_paper_6_with_nontensile_damping_has_no_negative_contact_force(
 
 @pytest.mark.parametrize("method", ("verlet", *GENERAL))
 def test_every_integrator_keeps_the_driven_chain_nontensile(method):
-    """paper-3 driven (60 us) with nontensile_damping and a holder drag: no method lets a contact pull, and each
-    agrees with verlet at dt = 1 ns on the last sphere's velocity."""
-    scene = load_scene(
-        "paper-3", {"effects": HOLDER_SET, "holder.drag": 0.01, "horn.q_factor": None, "duration": 60e-6}
-    )
+    """paper-3 driven (60 us) with all the effects (nontensile_damping, plasticity, a holder drag): no method lets a
+    contact pull, and each agrees with verlet at dt = 1 ns on the last sphere's velocity."""
+    scene = load_scene("paper-3", {"effects": ALL_SET, "holder.drag": 0.01, "horn.q_factor": None, "duration": 60e-6})
     if method == "verlet":
         r = simulate(scene)
     else:
@@ -102,13 +105,13 @@ def test_every_integrator_keeps_the_driven_chain_nontensile(method):
 
 
 def _without_contact_forces(monkeypatch):  # noqa: ANN001, ANN202
-    """Contacts that carry no force (k = 0, no static overlap, no damping): a sphere moves under the holder alone."""
+    """Contacts that carry no force (k = 0, no static overlap, no damping, no yield): the holder's force alone."""
     real = chain_constants
 
     def free(scene):  # noqa: ANN001, ANN202
         c = real(scene)
         zero = np.zeros_like(c.stiffness)
-        return dataclasses.replace(c, stiffness=zero, static_overlap=zero, damping=0.0)
+        return dataclasses.replace(c, stiffness=zero, static_overlap=zero, damping=0.0, yield_overlap=None)
 
     monkeypatch.setattr(stepper, "chain_constants", free)
     monkeypatch.setattr(integrators, "chain_constants", free)
@@ -120,7 +123,7 @@ def test_holder_drag_and_friction_decay_as_their_closed_form(method, monkeypatch
     tanh is 1 (to e^-300) and v(t) = (v0 + F_c/c) exp(-c t / m) - F_c/c (integrated by hand)."""
     _without_contact_forces(monkeypatch)
     drag, friction, v0 = 0.16, 0.008, 0.1  # N s/m, N, m/s: F_c / c = 0.05 m/s
-    scene = load_scene("paper-3", {"chain.spheres": 1, "horn.drive.amplitude": 0.0, "effects": HOLDER_SET,
+    scene = load_scene("paper-3", {"chain.spheres": 1, "horn.drive.amplitude": 0.0, "effects": ALL_SET,
                                    "damping": 0.0, "horn.q_factor": None, "holder.drag": drag,
                                    "holder.friction": friction, "duration": 20e-6})  # fmt: skip
     m = chain_constants(scene).mass
@@ -139,9 +142,9 @@ def test_verlet_under_holder_drag_is_stable_up_to_the_step_limit(monkeypatch):
     _without_contact_forces(monkeypatch)
     dt = 1e-9
     for rate_dt, stable in ((0.95, True), (1.1, False)):
-        scene = load_scene("paper-3", {"chain.spheres": 1, "horn.drive.amplitude": 0.0, "effects": ["holder_friction"],
-                                       "damping": None, "precompression": None, "horn.q_factor": None,
-                                       "holder.drag": 1.0, "duration": 300 * dt, "output.every": 1})  # fmt: skip
+        scene = load_scene("paper-3", {"chain.spheres": 1, "horn.drive.amplitude": 0.0, "effects": ALL_SET,
+                                       **NEGLIGIBLE, "horn.q_factor": None, "duration": 300 * dt,
+                                       "output.every": 1})  # fmt: skip
         m = chain_constants(scene).mass
         scene = scene.replaced({"holder.drag": rate_dt * m / dt})
         limit = step_limit(scene, Solver("verlet", dt)).dt_limit
@@ -157,9 +160,8 @@ def test_energy_balance_with_plastic_and_friction_dissipation_within_1e_3():
     """paper-6's 2 um burst from the first cycle (past yield) with plasticity and the holder: the horn's work equals
     the change of mechanical energy plus the damping, plastic and holder losses to 1e-3 of the work, and both new losses
     matter."""
-    scene = load_scene("paper-6", {"effects": ["contact_damping", "precompression", "plasticity", "holder_friction"],
-                                   "horn.q_factor": None, "holder.drag": 0.02, "holder.friction": 1e-3,
-                                   "output.every": 1, "duration": 100e-6})  # fmt: skip
+    scene = load_scene("paper-6", {"effects": ALL_SET, "horn.q_factor": None, "holder.drag": 0.02,
+                                   "holder.friction": 1e-3, "output.every": 1, "duration": 100e-6})  # fmt: skip
     r = simulate(scene)
     b = energy_balance(r.t, r.u, r.v, r.horn_u, r.horn_v, chain_constants(scene))
     work = b.work[-1]
@@ -172,16 +174,9 @@ def test_energy_balance_with_plastic_and_friction_dissipation_within_1e_3():
 # ----------------------------------------------------------------------------- plasticity
 
 
-#: One chrome-steel sphere between a still horn and a chrome-steel wall, plasticity its only effect.
-SPHERE_ON_STEEL_WALL = {
-    "chain.spheres": 1,
-    "wall.material": "chrome_steel",
-    "effects": ["plasticity"],
-    "damping": None,
-    "precompression": None,
-    "horn.q_factor": None,
-    "horn.drive.amplitude": 0.0,
-}
+#: One chrome-steel sphere between a still horn and a chrome-steel wall, plasticity the only effect that matters.
+SPHERE_ON_STEEL_WALL = {"chain.spheres": 1, "wall.material": "chrome_steel", "effects": ALL_SET, **NEGLIGIBLE,
+                        "horn.q_factor": None, "horn.drive.amplitude": 0.0}  # fmt: skip
 
 
 def thornton_restitution(ratio: float) -> float:
@@ -243,3 +238,19 @@ def test_general_integrators_restitution_follows_thornton(method):
     dense output after the step)."""
     e, theory = _wall_impact(method, 10.0, rtol=1e-9)
     assert e == pytest.approx(theory, rel=1e-3)
+
+
+def test_the_batch_kernel_carries_each_scenes_plastic_history():
+    """Two yielding scenes of different lengths in one batch call (each moves its own copy of the history): the
+    same numbers as simulate, bit for bit, and plasticity changes them."""
+    from granchain_ros.physics.batch import simulate_batch
+
+    overrides = {"effects": ALL_SET, "horn.q_factor": None, "holder.drag": 0.01, "duration": 80e-6}
+    scenes = [load_scene("paper-3", overrides), load_scene("paper-6", {**overrides, "horn.drive.amplitude": 3e-6})]
+    for scene, batch in zip(scenes, simulate_batch(scenes), strict=True):
+        r = simulate(scene)
+        assert batch.finite
+        np.testing.assert_array_equal(batch.output, r.output)
+        np.testing.assert_array_equal(batch.first_v, r.v[:, 0])
+    elastic = simulate(scenes[1].replaced({"effects": [e for e in ALL_SET if e != "plasticity"]}))
+    assert np.abs(elastic.output - simulate(scenes[1]).output).max() > 1e-3
