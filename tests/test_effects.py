@@ -224,7 +224,7 @@ def test_yield_velocity_of_steel_on_steel_is_about_a_metre_a_second():
 def test_verlet_restitution_of_a_sphere_on_a_wall_follows_thornton(speed_ratio):
     e, theory = _wall_impact("verlet", speed_ratio)
     assert theory < 0.99
-    assert e == pytest.approx(theory, rel=1e-3)
+    assert e == pytest.approx(theory, rel=1e-6)  # 1.7e-7 measured at 50 V_y, dt = 1 ns
 
 
 def test_below_yield_the_impact_is_elastic():
@@ -232,15 +232,14 @@ def test_below_yield_the_impact_is_elastic():
     assert e == pytest.approx(1.0, abs=1e-5)
 
 
-@pytest.mark.parametrize("method", ("dopri5", pytest.param("rk4", marks=pytest.mark.hard),
-                                    pytest.param("dop853", marks=pytest.mark.hard),
-                                    pytest.param("scipy_dop853", marks=pytest.mark.hard)))  # fmt: skip
+@pytest.mark.parametrize("method", GENERAL)
 def test_general_integrators_restitution_follows_thornton(method):
     """The adaptive methods move the history at accepted steps and end a step at the loading/unloading turn (an
     event, as the contact changes are); scipy's steppers cannot end a step there (the history is bisected on the
     dense output after the step)."""
     e, theory = _wall_impact(method, 10.0, rtol=1e-9)
-    assert e == pytest.approx(theory, rel=1e-3)
+    # Measured at rtol 1e-9: rk4 1.2e-8, dopri5 1.8e-8, dop853 1.4e-9; scipy_dop853 6.9e-4 (first order at the turn).
+    assert e == pytest.approx(theory, rel=2e-3 if method.startswith("scipy") else 1e-6)
 
 
 def test_the_batch_kernel_carries_each_scenes_plastic_history():
