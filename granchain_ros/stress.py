@@ -137,7 +137,7 @@ def residual_overlaps(scene: Scene, r) -> np.ndarray:  # noqa: ANN001
     c = chain_constants(scene)
     chain = c.arrays()
     count, n = r.u.shape
-    sampled_contact_terms(kernel_effects(scene), np.ascontiguousarray(r.u), np.ascontiguousarray(r.v),
+    sampled_contact_terms(*kernel_effects(scene).contact, np.ascontiguousarray(r.u), np.ascontiguousarray(r.v),
                           np.ascontiguousarray(r.horn_u), np.ascontiguousarray(r.horn_v), chain,
                           np.empty((count, n + 1)), np.empty((count, n + 1)), np.empty(count),
                           np.empty(count))  # fmt: skip

@@ -58,12 +58,13 @@ def test_the_nontensile_contact_force_is_never_negative():
     """A closed contact opening fast: Hertz + damping pulls (k d^1.5 + lambda dv < 0); with nontensile_damping 0."""
     plastic = np.zeros((6, 1))
     k, lam, d, dv = 1.0e10, 0.32, 1.0e-9, -1.0  # N/m^1.5, N s/m, m, m/s: k d^1.5 = 3.2e-4 N < 0.32 N
-    pulling = contact_force(KernelEffects(contact_damping=True), d, dv, k, 0.0, lam, plastic, 0, False)
+    pulling = contact_force(*KernelEffects(contact_damping=True).contact, d, dv, k, 0.0, lam, plastic, 0, False)
     assert pulling == pytest.approx(k * d**1.5 + lam * dv)
     assert pulling < 0.0
     effects = KernelEffects(contact_damping=True, nontensile_damping=True)
-    assert contact_force(effects, d, dv, k, 0.0, lam, plastic, 0, False) == 0.0
-    assert contact_force(effects, d, 0.1, k, 0.0, lam, plastic, 0, False) == pytest.approx(k * d**1.5 + lam * 0.1)
+    assert contact_force(*effects.contact, d, dv, k, 0.0, lam, plastic, 0, False) == 0.0
+    closing = contact_force(*effects.contact, d, 0.1, k, 0.0, lam, plastic, 0, False)
+    assert closing == pytest.approx(k * d**1.5 + lam * 0.1)
 
 
 def test_simulate_paper_6_with_nontensile_damping_has_no_negative_contact_force(tmp_path):

@@ -57,7 +57,6 @@ def batch_kernel(
     Nmax+1) each scene's plastic constants and history at rest (`ChainConstants.plastic_constants`:
     each scene moves its own copy), holder (S, 3) each scene's `KernelChain.holder`.
     """
-    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
     def run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite, plastic,
@@ -71,8 +70,9 @@ def batch_kernel(
             schedule = schedules[s]
             hu, hv = drive_at(0.0, schedule)
             chain = KernelChain(ks, d0s, lam_s, inv_m_s, plastic_s, holder_s)
-            contact_forces(EFFECTS, u, v, a, hu, hv, chain, 0.0, force, True)
-            accelerations(EFFECTS, force, v, chain, a)
+            contact_forces(damping, precompression, nontensile_damping, plasticity, u, v, a, hu, hv, chain, 0.0, force,
+                           True)  # fmt: skip
+            accelerations(holder_friction, force, v, chain, a)
             out_horn[s, 0], out_first[s, 0], out_last[s, 0] = hv, v[0], v[n - 1]
             written = 1
             until_record = every[s]
@@ -83,8 +83,9 @@ def batch_kernel(
                 i = 0
                 while i < count:
                     m = min(until_record, count - i)
-                    verlet_steps(EFFECTS, u, v, a, force, horn_u, horn_v, i, i + m, ks, d0s, lam_s, inv_m_s, h,
-                                 plastic_s, holder_s)  # fmt: skip
+                    verlet_steps(damping, precompression, nontensile_damping, plasticity, holder_friction, u, v, a,
+                                 force, horn_u, horn_v, i, i + m, ks, d0s, lam_s, inv_m_s, h, plastic_s,
+                                 holder_s)  # fmt: skip
                     i += m
                     until_record -= m
                     if until_record == 0:

@@ -198,7 +198,7 @@ def _grid_outputs(effects, y, first, h_out, schedule, chain, force, horn_u, horn
     n = force.shape[1] - 1
     drive_steps(schedule, h_out, first, y.shape[0], horn_u, horn_v)  # = drive_at(k h_out), vectorised
     count = y.shape[0]
-    sampled_contact_terms(effects, y[:, :n], y[:, n:], horn_u, horn_v, chain, force, np.empty((count, n + 1)),
+    sampled_contact_terms(*effects.contact, y[:, :n], y[:, n:], horn_u, horn_v, chain, force, np.empty((count, n + 1)),
                           np.empty(count), np.empty(count))  # fmt: skip
 
 
@@ -213,7 +213,8 @@ def tolerances(scene: Scene, rtol: float) -> np.ndarray:
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _rk4(effects, y, dt, first_step, steps, every, schedule, chain, out):  # noqa: ANN001, ANN202
+def _rk4(damping, precompression, nontensile_damping, plasticity, holder_friction, y, dt, first_step, steps, every,  # noqa: ANN001, ANN202
+         schedule, chain, out):  # noqa: ANN001  # fmt: skip
     """Take `steps` RK4 steps from step `first_step` (t = first_step dt); write y after each multiple of `every`.
 
     With `plasticity` the history moves to each step's end state (its stages only read it): a turn from
@@ -231,20 +232,26 @@ def _rk4(effects, y, dt, first_step, steps, every, schedule, chain, out):  # noq
     written = 0
     for s in range(first_step, first_step + steps):
         t = s * dt
-        derivative(effects, t, y, schedule, chain, force, k1, su, sv)
+        derivative(damping, precompression, nontensile_damping, plasticity, holder_friction, t, y,
+                   schedule, chain, force, k1, su, sv)  # fmt: skip
         for i in range(n2):
             tmp[i] = y[i] + 0.5 * dt * k1[i]
-        derivative(effects, t + 0.5 * dt, tmp, schedule, chain, force, k2, su, sv)
+        derivative(damping, precompression, nontensile_damping, plasticity, holder_friction, t + 0.5 * dt, tmp,
+                   schedule, chain, force, k2, su, sv)  # fmt: skip
         for i in range(n2):
             tmp[i] = y[i] + 0.5 * dt * k2[i]
-        derivative(effects, t + 0.5 * dt, tmp, schedule, chain, force, k3, su, sv)
+        derivative(damping, precompression, nontensile_damping, plasticity, holder_friction, t + 0.5 * dt, tmp,
+                   schedule, chain, force, k3, su, sv)  # fmt: skip
         for i in range(n2):
             tmp[i] = y[i] + dt * k3[i]
-        derivative(effects, t + dt, tmp, schedule, chain, force, k4, su, sv)
+        # The tip at t + dt serves the last stage and the plastic history (one closed form inlined less).
+        end_u, end_v = drive_at(t + dt, schedule)
+        derivative_at_tip(damping, precompression, nontensile_damping, plasticity, holder_friction, end_u, end_v, tmp,
+                          chain, force, k4, su, sv)  # fmt: skip
         for i in range(n2):
             y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-        if effects.plasticity:
-            record_plastic_history(effects, drive_at(t + dt, schedule)[0], y, chain)
+        if plasticity:
+            record_plastic_history(precompression, end_u, y, chain)
         if (s + 1) % every == 0:
             for i in range(n2):
                 out[written, i] = y[i]
@@ -261,11 +268,11 @@ def rk4_kernel(
     holder_friction: bool = False,
 ) -> Callable:
     """RK4 compiled for one effect set (the flags, in KERNEL_EFFECTS order, compile-time constants as for Verlet)."""
-    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def run(y, dt, first_step, steps, every, schedule, chain, out):  # noqa: ANN001, ANN202
-        return _rk4(EFFECTS, y, dt, first_step, steps, every, schedule, chain, out)
+        return _rk4(damping, precompression, nontensile_damping, plasticity, holder_friction, y, dt, first_step, steps,
+                    every, schedule, chain, out)  # fmt: skip
 
     return run
 
@@ -378,7 +385,7 @@ def _closing_speed(j, horn_v, y, n, theta, y0, dense, levels, use_dense):  # noq
     return left - right
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _plastic_turn_possible(tips, last, y, y_new, chain, n):  # noqa: ANN001, ANN202
     """Whether a contact that may be loading past yield turns to unloading (closing speed + to -) in the step."""
     for j in range(n + 1):
@@ -392,7 +399,7 @@ def _plastic_turn_possible(tips, last, y, y_new, chain, n):  # noqa: ANN001, ANN
     return False
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _plastic_turn(precompression, t, h, y, y_new, dense, levels, tips, last, schedule, chain, n):  # noqa: ANN001, ANN202
     """theta in (0, 1] of the step's first turn from loading to unloading of a contact past yield and past its
     largest overlap so far (the closing speed through zero, bisected on the dense output); 2.0 if none."""
@@ -451,12 +458,14 @@ def _stage_tips(c, lo, hi, t, h, schedule, tips):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv):  # noqa: ANN001, ANN202
+def _dop853_dense(damping, precompression, nontensile_damping, plasticity, holder_friction, t, h, y, y_new, stages,  # noqa: ANN001, ANN202
+                  dense, tmp, schedule, tips, chain, force, su, sv):  # noqa: ANN001  # fmt: skip
     """The 7th-order dense output of a dop853 step from t to t + h: three more stages, then its 7 rows."""
     _stage_tips(DOP853_C, DOP853_STAGES, DOP853_ALL_STAGES, t, h, schedule, tips)
     for s in range(DOP853_STAGES, DOP853_ALL_STAGES):
         _combine(DOP853_A, s, y, h, stages, tmp)
-        derivative_at_tip(effects, tips[0, s], tips[1, s], tmp, chain, force, stages[s], su, sv)
+        derivative_at_tip(damping, precompression, nontensile_damping, plasticity, holder_friction, tips[0, s],
+                          tips[1, s], tmp, chain, force, stages[s], su, sv)  # fmt: skip
     for i in range(y.shape[0]):
         dy = y_new[i] - y[i]
         dense[0, i] = dy
@@ -470,7 +479,8 @@ def _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips, c
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, out):  # noqa: ANN001, ANN202
+def _adaptive(damping, precompression, nontensile_damping, plasticity, holder_friction, high_order, run, control,  # noqa: ANN001, ANN202
+              schedule, chain, first, stop, out):  # noqa: ANN001  # fmt: skip
     """Integrate on until output sample `stop` is written (or the end); `out` holds samples first .. stop-1.
 
     `high_order` (a compile-time constant) picks dop853, else dopri5. With `plasticity`, a step in which a
@@ -491,13 +501,14 @@ def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, o
     n = n2 // 2
     # The overlaps as the contact events see them: a contact opens and closes where delta = delta_p (0 without
     # plasticity), so the offset of contact j is delta_0j - delta_pj (`run.opening`, moved with the history).
-    precompression = effects.precompression or effects.plasticity
+    shifted = precompression or plasticity
     d0 = run.opening
     atol, rtol, h_out, t_end = control.atol, control.rtol, control.h_out, control.t_end
     h_min = 1e-9 * h_out
     if stats[4] == 0:  # a new run: the derivative at t = 0 and the t = 0 sample
         tips[0, 0], tips[1, 0] = drive_at(0.0, schedule)
-        derivative_at_tip(effects, tips[0, 0], tips[1, 0], y, chain, force, stages[0], su, sv)
+        derivative_at_tip(damping, precompression, nontensile_damping, plasticity, holder_friction, tips[0, 0],
+                          tips[1, 0], y, chain, force, stages[0], su, sv)  # fmt: skip
         stats[3] += 1
         for i in range(n2):
             out[0, i] = y[i]
@@ -514,7 +525,8 @@ def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, o
             _combine(a, s, y, h, stages, tmp)
             if s == last:
                 y_new[:] = tmp
-            derivative_at_tip(effects, tips[0, s], tips[1, s], tmp, chain, force, stages[s], su, sv)
+            derivative_at_tip(damping, precompression, nontensile_damping, plasticity, holder_friction, tips[0, s],
+                              tips[1, s], tmp, chain, force, stages[s], su, sv)  # fmt: skip
         stats[3] += last
         if high_order:
             err5, err3 = 0.0, 0.0
@@ -555,31 +567,32 @@ def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, o
             dense_ready = True
         if control.events and h > h_min:
             theta_event = 2.0
-            if effects.plasticity and _plastic_turn_possible(tips, last, y, y_new, chain, n):
+            if plasticity and _plastic_turn_possible(tips, last, y, y_new, chain, n):
                 if not dense_ready:
-                    _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv)
+                    _dop853_dense(damping, precompression, nontensile_damping, plasticity, holder_friction, t, h, y,
+                                  y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv)  # fmt: skip
                     stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
                     dense_ready = True
-                theta_event = _plastic_turn(effects.precompression, t, h, y, y_new, dense, levels, tips, last,
+                theta_event = _plastic_turn(precompression, t, h, y, y_new, dense, levels, tips, last,
                                             schedule, chain, n)  # fmt: skip
             for j in range(n + 1):
                 # The tips at t and t + h are those of stages 0 and `last` (c = 0 and 1).
-                before = _overlap(precompression, j, tips[0, 0], y, d0, n, 0.0, y, dense, levels, False)
-                after = _overlap(precompression, j, tips[0, last], y_new, d0, n, 1.0, y, dense, levels, False)
+                before = _overlap(shifted, j, tips[0, 0], y, d0, n, 0.0, y, dense, levels, False)
+                after = _overlap(shifted, j, tips[0, last], y_new, d0, n, 1.0, y, dense, levels, False)
                 # A contact that only grazes (overlap within the displacement tolerance on both
                 # sides) carries no force worth a step of its own: locating it would only chase
                 # zero-overlap chatter with ever smaller steps.
                 if (before > 0.0) != (after > 0.0) and max(abs(before), abs(after)) > atol[0]:
                     if not dense_ready:
-                        _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips,
-                                      chain, force, su, sv)  # fmt: skip
+                        _dop853_dense(damping, precompression, nontensile_damping, plasticity, holder_friction, t, h, y,
+                                      y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv)  # fmt: skip
                         stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
                         dense_ready = True
                     hi, f_hi = 1.0, after
                     if theta_event < 1.0:  # only the first change matters: is this one before it?
                         tip = drive_at(t + theta_event * h, schedule)[0] if j == 0 else 0.0
                         hi = theta_event
-                        f_hi = _overlap(precompression, j, tip, y, d0, n, hi, y, dense, levels, True)
+                        f_hi = _overlap(shifted, j, tip, y, d0, n, hi, y, dense, levels, True)
                         if (f_hi > 0.0) == (before > 0.0):
                             continue
                     lo, f_lo, side = 0.0, before, 0
@@ -590,7 +603,7 @@ def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, o
                         if not lo < mid < hi:
                             mid = 0.5 * (lo + hi)
                         tip = drive_at(t + mid * h, schedule)[0] if j == 0 else 0.0
-                        d = _overlap(precompression, j, tip, y, d0, n, mid, y, dense, levels, True)
+                        d = _overlap(shifted, j, tip, y, d0, n, mid, y, dense, levels, True)
                         if (d > 0.0) == (before > 0.0):
                             lo, f_lo = mid, d
                             if side == 1:
@@ -621,20 +634,18 @@ def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, o
             continue
         # Accepted: keep the step's start for its dense output, fill the output grid inside (t, t + h].
         if not dense_ready and stats[4] * h_out <= t + h * (1.0 + 1e-12):
-            _dop853_dense(effects, t, h, y, y_new, stages, dense, tmp, schedule, tips, chain, force,
-                          su, sv)  # fmt: skip
+            _dop853_dense(damping, precompression, nontensile_damping, plasticity, holder_friction, t, h, y, y_new,
+                          stages, dense, tmp, schedule, tips, chain, force, su, sv)  # fmt: skip
             stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
         y_last[:] = y
         clock[4], clock[5] = t, h
         _fill(y_last, dense, levels, clock, stats, h_out, first, stop, out)
         t += h
         y[:] = y_new
-        if effects.plasticity:  # f at the new point is the same under the moved history (the force is continuous)
-            record_plastic_history(effects, tips[0, last], y, chain)
+        if plasticity:  # f at the new point is the same under the moved history (the force is continuous)
+            record_plastic_history(precompression, tips[0, last], y, chain)
             for j in range(n + 1):
-                d0[j] = (chain.static_overlap[j] if effects.precompression else 0.0) - chain.plastic[
-                    RESIDUAL_OVERLAP, j
-                ]
+                d0[j] = (chain.static_overlap[j] if precompression else 0.0) - chain.plastic[RESIDUAL_OVERLAP, j]
         stages[0, :] = stages[last, :]
         tips[0, 0], tips[1, 0] = tips[0, last], tips[1, last]
         stats[0] += 1
@@ -652,11 +663,13 @@ def _adaptive(effects, high_order, run, control, schedule, chain, first, stop, o
 @cache
 def adaptive_kernel(effects: KernelEffects, high_order: bool) -> Callable:
     """The adaptive Dormand-Prince kernel (dop853 if `high_order`, else dopri5) compiled for one effect set."""
-    EFFECTS, HIGH_ORDER = KernelEffects(*effects), high_order
+    damping, precompression, nontensile_damping, plasticity, holder_friction = effects  # constants of `run`
+    HIGH_ORDER = high_order
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def run(state, control, schedule, chain, first, stop, out):  # noqa: ANN001, ANN202
-        _adaptive(EFFECTS, HIGH_ORDER, state, control, schedule, chain, first, stop, out)
+        _adaptive(damping, precompression, nontensile_damping, plasticity, holder_friction, HIGH_ORDER, state, control,
+                  schedule, chain, first, stop, out)  # fmt: skip
 
     return run
 
@@ -801,5 +814,6 @@ class ScipyIntegration(GeneralIntegration):
                 for _ in range(BISECTIONS):
                     mid = 0.5 * (lo + hi)
                     lo, hi = (mid, hi) if closing(mid, self.dense(mid))[j] > 0.0 else (lo, mid)
-                record_plastic_history(self.flags, horn(np.array([hi]))[0][0], self.dense(hi), self.chain)
-        record_plastic_history(self.flags, horn(np.array([ode.t]))[0][0], ode.y, self.chain)
+                record_plastic_history(self.flags.precompression, horn(np.array([hi]))[0][0], self.dense(hi),
+                                       self.chain)  # fmt: skip
+        record_plastic_history(self.flags.precompression, horn(np.array([ode.t]))[0][0], ode.y, self.chain)

@@ -3,8 +3,8 @@
 `verlet_kernel(*kernel_effects(scene))` and `verlet_drive_kernel(...)` (flags in the order of
 KERNEL_EFFECTS: damping, precompression, nontensile_damping, plasticity, holder_friction) return
 compiled functions specialised to the effects a scene calls for: the effect flags are
-compile-time constants of the generated closure (one `KernelEffects` tuple of booleans), so a
-kernel compiled without `contact_damping` contains no damping arithmetic at all, one without
+compile-time constants of the generated closure, passed down as separate booleans (`KernelEffects`
+says why), so a kernel compiled without `contact_damping` contains no damping arithmetic at all, one without
 `precompression` adds no static overlaps, and so on. `contact_force` is the one place a
 contact's force is computed and `holder_force` the one place of the holder's: adding an effect
 means adding a flag and its term there; the other effects' code is untouched.
@@ -54,15 +54,24 @@ CHUNK_STEPS = 512
 
 
 class KernelEffects(NamedTuple):
-    """The effect flags of a compiled kernel, one per `KERNEL_EFFECTS` entry. The kernel factories capture one
-    as a constant of the generated closure and pass it down, so every `if effects.x:` is decided at compile time
-    (numba folds the constant tuple's fields: the code of an effect not called for is not in the kernel)."""
+    """The effect flags of a compiled kernel, one per `KERNEL_EFFECTS` entry.
+
+    The kernel factories take them as plain booleans, captured by the generated closure and passed down
+    one by one: numba types a boolean constant passed to an inlined function as a literal and drops the
+    branch of an effect that is off before it types anything, so that effect's code is not in the kernel.
+    (A tuple of flags would not do: its fields are typed as plain booleans and every branch is compiled.)
+    """
 
     contact_damping: bool = False
     precompression: bool = False
     nontensile_damping: bool = False
     plasticity: bool = False
     holder_friction: bool = False
+
+    @property
+    def contact(self) -> tuple[bool, bool, bool, bool]:
+        """The flags the contact law takes (`contact_force`): all but the holder's."""
+        return self.contact_damping, self.precompression, self.nontensile_damping, self.plasticity
 
 
 def kernel_effects(scene: Scene) -> KernelEffects:
@@ -93,62 +102,63 @@ class Samples(NamedTuple):
     horn_v: np.ndarray
 
 
+@njit(cache=True, nogil=True, error_model="numpy")
+def plastic_force(d, stiffness, plastic, j, record):  # noqa: ANN001, ANN201
+    """Thornton's elastic-plastic force [N] of contact j at overlap d [m] (physics.contact): linear loading
+    past the yield overlap when d exceeds the largest overlap so far, else the Hertzian unloading curve
+    k_p (d - delta_p)^1.5. With `record` a loading past yield moves the history (delta*, k_p, delta_p).
+
+    Out of line on purpose: numba copies an inlined function's code into every call site before it drops
+    the branches of effects a kernel lacks, so a large inlined plastic law would slow every kernel's compile.
+    """
+    yield_overlap = plastic[YIELD_OVERLAP, j]
+    if d > yield_overlap and d > plastic[MAX_OVERLAP, j]:
+        if record:
+            plastic[MAX_OVERLAP, j] = d
+            plastic[UNLOADING_STIFFNESS, j], plastic[RESIDUAL_OVERLAP, j] = unloading_curve(
+                stiffness, yield_overlap, plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d
+            )
+        return plastic[YIELD_FORCE, j] + plastic[PLASTIC_SLOPE, j] * (d - yield_overlap)
+    e = max(d - plastic[RESIDUAL_OVERLAP, j], 0.0)
+    return plastic[UNLOADING_STIFFNESS, j] * e * math.sqrt(e)
+
+
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def contact_force_parts(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,  # noqa: ANN001, ANN201
-                        record):  # noqa: ANN001  # fmt: skip
-    """(F_j, its elastic part) [N] of contact j: approach u_{j-1} - u_j [m], closing speed v_{j-1} - v_j [m/s],
+def contact_force(damping, precompression, nontensile_damping, plasticity, approach, closing_speed, stiffness,  # noqa: ANN001, ANN201
+                  static_overlap, damping_coefficient, plastic, j, record):  # noqa: ANN001  # fmt: skip
+    """F_j [N] of contact j: approach u_{j-1} - u_j [m], closing speed v_{j-1} - v_j [m/s],
     its k_j, delta_0j, lambda; `plastic` the KernelChain's plastic rows (read with `plasticity` only).
 
-    `effects` is a KernelEffects constant of the calling kernel, so the terms of effects a scene does not call
-    for are compiled away. Elastic part: Hertz k delta^1.5; with `plasticity` Thornton's contact
-    (physics.contact): linear loading past the yield overlap when delta exceeds the largest overlap so far,
-    else the Hertzian unloading curve k_p (delta - delta_p)^1.5. With `record` (a constant at each call) the
-    kernel takes a real step to this state and a loading past yield moves the history (delta*, k_p, delta_p);
-    the general integrators' stages leave it alone. The damping term, lambda dv while the contact is closed
-    (delta > delta_p), is switched by a factor, not a branch, so loops over contacts vectorise;
-    `nontensile_damping` clips the sum at 0: the contact never pulls.
+    The one place a contact's force is computed. The flags are constants of the calling kernel, so the
+    terms of effects a scene does not call for are compiled away. Elastic part: Hertz k delta^1.5, or
+    with `plasticity` Thornton's contact (`plastic_force`). With `record` (a constant at each call) the
+    kernel takes a real step to this state and moves the plastic history; the general integrators'
+    stages leave it alone. The damping term, lambda dv while the contact is closed (delta > delta_p), is
+    switched by a factor, not a branch, so loops over contacts vectorise; `nontensile_damping` clips the
+    sum at 0: the contact never pulls.
     """
     d = approach
-    if effects.precompression:
+    if precompression:
         d += static_overlap
-    if effects.plasticity:
-        yield_overlap = plastic[YIELD_OVERLAP, j]
-        if d > yield_overlap and d > plastic[MAX_OVERLAP, j]:
-            f = plastic[YIELD_FORCE, j] + plastic[PLASTIC_SLOPE, j] * (d - yield_overlap)
-            if record:
-                plastic[MAX_OVERLAP, j] = d
-                plastic[UNLOADING_STIFFNESS, j], plastic[RESIDUAL_OVERLAP, j] = unloading_curve(
-                    stiffness, yield_overlap, plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d
-                )
-        else:
-            e = max(d - plastic[RESIDUAL_OVERLAP, j], 0.0)
-            f = plastic[UNLOADING_STIFFNESS, j] * e * math.sqrt(e)
+    if plasticity:
+        f = plastic_force(d, stiffness, plastic, j, record)
         closed = d > plastic[RESIDUAL_OVERLAP, j]
     else:
         dp = max(d, 0.0)
         f = stiffness * dp * math.sqrt(dp)
         closed = d > 0.0
-    elastic = f
-    if effects.contact_damping:
+    if damping:
         f += damping_coefficient * closing_speed * (1.0 if closed else 0.0)
-    if effects.nontensile_damping:
+    if nontensile_damping:
         f = max(f, 0.0)
-    return f, elastic
+    return f
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def contact_force(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,  # noqa: ANN001, ANN201
-                  record):  # noqa: ANN001  # fmt: skip
-    """F_j [N] of one contact (`contact_force_parts`): the one place a contact's force is computed."""
-    return contact_force_parts(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient,
-                               plastic, j, record)[0]  # fmt: skip
-
-
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def holder_force(effects, v, drag, friction, inverse_slip):  # noqa: ANN001, ANN201
+def holder_force(holder_friction, v, drag, friction, inverse_slip):  # noqa: ANN001, ANN201
     """The holder's drag on a sphere moving at v [m/s], as the force it resists with [N] (the sphere feels minus it):
     c v + F_c tanh(v / v_r), with `holder_friction` (else 0). tanh regularises Coulomb's sign(v) over |v| ~ v_r."""
-    if not effects.holder_friction:
+    if not holder_friction:
         return 0.0
     f = drag * v
     if friction != 0.0:
@@ -157,44 +167,47 @@ def holder_force(effects, v, drag, friction, inverse_slip):  # noqa: ANN001, ANN
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def contact_forces(effects, u, v, a, horn_u, horn_v, chain, dt_predict, out, record):  # noqa: ANN001, ANN201
+def contact_forces(damping, precompression, nontensile_damping, plasticity, u, v, a, horn_u, horn_v, chain,  # noqa: ANN001, ANN201
+                   dt_predict, out, record):  # noqa: ANN001  # fmt: skip
     """Contact forces out[j] = F_j for the state (u, v, a) and the tip at (horn_u, horn_v).
 
     Damping uses the predicted velocities v + dt_predict * a (dt_predict = 0 gives v); `record`: see
-    `contact_force_parts`.
+    `contact_force`.
     """
     k, d0, lam, plastic = chain.stiffness, chain.static_overlap, chain.damping, chain.plastic
     n = u.shape[0]
     p_right = v[0] + dt_predict * a[0]
-    out[0] = contact_force(effects, horn_u - u[0], horn_v - p_right, k[0], d0[0], lam, plastic, 0, record)
+    out[0] = contact_force(damping, precompression, nontensile_damping, plasticity, horn_u - u[0], horn_v - p_right,
+                           k[0], d0[0], lam, plastic, 0, record)  # fmt: skip
     for j in range(1, n):
         p_left, p_right = p_right, v[j] + dt_predict * a[j]
-        out[j] = contact_force(effects, u[j - 1] - u[j], p_left - p_right, k[j], d0[j], lam, plastic, j, record)
-    out[n] = contact_force(effects, u[n - 1], p_right, k[n], d0[n], lam, plastic, n, record)
+        out[j] = contact_force(damping, precompression, nontensile_damping, plasticity, u[j - 1] - u[j],
+                               p_left - p_right, k[j], d0[j], lam, plastic, j, record)  # fmt: skip
+    out[n] = contact_force(damping, precompression, nontensile_damping, plasticity, u[n - 1], p_right, k[n], d0[n],
+                           lam, plastic, n, record)  # fmt: skip
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def accelerations(effects, force, v, chain, a):  # noqa: ANN001, ANN201
+def accelerations(holder_friction, force, v, chain, a):  # noqa: ANN001, ANN201
     """a_i = (F_{i-1} - F_i - holder force at v_i) / m from the N+1 contact forces."""
     inverse_mass, holder = chain.inverse_mass, chain.holder
     drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
     for i in range(a.shape[0]):
-        a[i] = (force[i] - force[i + 1] - holder_force(effects, v[i], drag, friction, inverse_slip)) * inverse_mass
+        holder_i = holder_force(holder_friction, v[i], drag, friction, inverse_slip)
+        a[i] = (force[i] - force[i + 1] - holder_i) * inverse_mass
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def record_plastic_history(effects, horn_u, y, chain):  # noqa: ANN001, ANN201
+@njit(cache=True, nogil=True, error_model="numpy")
+def record_plastic_history(precompression, horn_u, y, chain):  # noqa: ANN001, ANN201
     """Move the plastic history of `chain` to the state y = [u, v] (2N) with the tip at horn_u [m]: the general
     integrators call it after each accepted step (their stages only read the history)."""
-    if not effects.plasticity:
-        return
     k, d0, plastic = chain.stiffness, chain.static_overlap, chain.plastic
     n = k.shape[0] - 1
     for j in range(n + 1):
         left = horn_u if j == 0 else y[j - 1]
         right = 0.0 if j == n else y[j]
         d = left - right
-        if effects.precompression:
+        if precompression:
             d += d0[j]
         if d > plastic[YIELD_OVERLAP, j] and d > plastic[MAX_OVERLAP, j]:
             plastic[MAX_OVERLAP, j] = d
@@ -204,7 +217,8 @@ def record_plastic_history(effects, horn_u, y, chain):  # noqa: ANN001, ANN201
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, inv_m, dt, plastic, holder):  # noqa: ANN001, ANN201
+def verlet_steps(damping, precompression, nontensile_damping, plasticity, holder_friction, u, v, a, force, horn_u,  # noqa: ANN001, ANN201
+                 horn_v, lo, hi, k, d0, lam, inv_m, dt, plastic, holder):  # noqa: ANN001  # fmt: skip
     """Velocity-Verlet steps of the state (u, v, a, force), in place, to the tip at horn_u[s], horn_v[s], s = lo..hi-1.
 
     One pass over the chain per step: sphere j's new position, contact j's force, then
@@ -222,27 +236,31 @@ def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, in
         u_left = u[0] + (dt * v[0] + half_dt2 * a[0])
         u[0] = u_left
         p_left = v[0] + dt * a[0]
-        f_left = contact_force(effects, horn_u[s] - u_left, horn_v[s] - p_left, k[0], d0[0], lam, plastic, 0, True)
+        f_left = contact_force(damping, precompression, nontensile_damping, plasticity, horn_u[s] - u_left,
+                               horn_v[s] - p_left, k[0], d0[0], lam, plastic, 0, True)  # fmt: skip
         force[0] = f_left
         for j in range(1, n):
             uj = u[j] + (dt * v[j] + half_dt2 * a[j])
             u[j] = uj
             pj = v[j] + dt * a[j]
-            f = contact_force(effects, u_left - uj, p_left - pj, k[j], d0[j], lam, plastic, j, True)
+            f = contact_force(damping, precompression, nontensile_damping, plasticity, u_left - uj, p_left - pj, k[j],
+                              d0[j], lam, plastic, j, True)  # fmt: skip
             force[j] = f
-            a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
+            a_new = (f_left - f - holder_force(holder_friction, p_left, drag, friction, inverse_slip)) * inv_m
             v[j - 1] += half_dt * (a[j - 1] + a_new)
             a[j - 1] = a_new
             u_left, p_left, f_left = uj, pj, f
-        f = contact_force(effects, u_left, p_left, k[n], d0[n], lam, plastic, n, True)
+        f = contact_force(damping, precompression, nontensile_damping, plasticity, u_left, p_left, k[n], d0[n], lam,
+                          plastic, n, True)  # fmt: skip
         force[n] = f
-        a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
+        a_new = (f_left - f - holder_force(holder_friction, p_left, drag, friction, inverse_slip)) * inv_m
         v[n - 1] += half_dt * (a[n - 1] + a_new)
         a[n - 1] = a_new
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def sampled_contact_terms(effects, u, v, horn_u, horn_v, chain, force, elastic, stored, plastic_loss):  # noqa: ANN001, ANN201
+def sampled_contact_terms(damping, precompression, nontensile_damping, plasticity, u, v, horn_u, horn_v, chain, force,  # noqa: ANN001, ANN201
+                          elastic, stored, plastic_loss):  # noqa: ANN001  # fmt: skip
     """For output samples u, v (T x N) and the tip (T), in time order: the contact forces F [N] into force
     (T x N+1), their elastic parts [N] into elastic (T x N+1), the elastic energy stored in the contacts [J]
     into stored (T) and the energy the contacts have dissipated plastically since the chain was at rest [J]
@@ -260,12 +278,13 @@ def sampled_contact_terms(effects, u, v, horn_u, horn_v, chain, force, elastic, 
         for j in range(n + 1):
             left_u, left_v = (horn_u[s], horn_v[s]) if j == 0 else (u[s, j - 1], v[s, j - 1])
             right_u, right_v = (0.0, 0.0) if j == n else (u[s, j], v[s, j])
-            f, f_el = contact_force_parts(effects, left_u - right_u, left_v - right_v, k[j], d0[j], lam, plastic, j,
-                                          True)  # fmt: skip
-            force[s, j] = f
-            elastic[s, j] = f_el
-            d = left_u - right_u + (d0[j] if effects.precompression else 0.0)
-            if effects.plasticity:
+            # The elastic part is the law without its damping terms, read before this sample moves the history.
+            elastic[s, j] = contact_force(False, precompression, False, plasticity, left_u - right_u, 0.0, k[j], d0[j],
+                                          0.0, plastic, j, False)  # fmt: skip
+            force[s, j] = contact_force(damping, precompression, nontensile_damping, plasticity, left_u - right_u,
+                                        left_v - right_v, k[j], d0[j], lam, plastic, j, True)  # fmt: skip
+            d = left_u - right_u + (d0[j] if precompression else 0.0)
+            if plasticity:
                 e = max(d - plastic[RESIDUAL_OVERLAP, j], 0.0)
                 total_stored += 0.4 * plastic[UNLOADING_STIFFNESS, j] * e * e * math.sqrt(e)
                 dy, d_max = plastic[YIELD_OVERLAP, j], plastic[MAX_OVERLAP, j]
@@ -282,19 +301,20 @@ def sampled_contact_terms(effects, u, v, horn_u, horn_v, chain, force, elastic, 
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def holder_power(effects, v, chain, out):  # noqa: ANN001, ANN201
+def holder_power(holder_friction, v, chain, out):  # noqa: ANN001, ANN201
     """out[s] = sum_i v_i (c v_i + F_c tanh(v_i / v_r)) [W]: the power the holder takes from the spheres, v (T x N)."""
     holder = chain.holder
     drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
     for s in range(v.shape[0]):
         acc = 0.0
         for i in range(v.shape[1]):
-            acc += v[s, i] * holder_force(effects, v[s, i], drag, friction, inverse_slip)
+            acc += v[s, i] * holder_force(holder_friction, v[s, i], drag, friction, inverse_slip)
         out[s] = acc
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, until_record, every, out, written):  # noqa: ANN001, ANN202
+def _steps_and_record(damping, precompression, nontensile_damping, plasticity, holder_friction, state, horn_u, horn_v,  # noqa: ANN001, ANN202
+                      count, chain, dt, until_record, every, out, written):  # noqa: ANN001  # fmt: skip
     """`count` steps to the tip in horn_u[:count], horn_v[:count], writing the state after every `every`-th step."""
     u, v, a, force = state.u, state.v, state.a, state.force
     k, d0, lam, inv_m = chain.stiffness, chain.static_overlap, chain.damping, chain.inverse_mass
@@ -304,7 +324,8 @@ def _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, until_re
     s = 0
     while s < count:
         run = min(until_record, count - s)
-        verlet_steps(effects, u, v, a, force, horn_u, horn_v, s, s + run, k, d0, lam, inv_m, dt, plastic, holder)
+        verlet_steps(damping, precompression, nontensile_damping, plasticity, holder_friction, u, v, a, force, horn_u,
+                     horn_v, s, s + run, k, d0, lam, inv_m, dt, plastic, holder)  # fmt: skip
         s += run
         until_record -= run
         if until_record == 0:
@@ -336,14 +357,14 @@ def verlet_kernel(
     are the tip motion at step step0 + s + 1. Each step whose index is a multiple of
     `every` is written to `out` (Samples). The state arrays are updated in place.
     """
-    # Only a tuple of plain booleans is captured, so numba's on-disk cache keys stay stable.
-    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
+    # Only plain booleans are captured, so numba's on-disk cache keys stay stable.
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def advance(state, horn_u, horn_v, chain, dt, step0, every, out):  # compiled by numba
         until_record = every - step0 % every  # steps until the next multiple of `every`
-        return _steps_and_record(EFFECTS, state, horn_u, horn_v, horn_u.shape[0], chain, dt, until_record, every,
-                                 out, 0)[1]  # fmt: skip
+        return _steps_and_record(damping, precompression, nontensile_damping, plasticity, holder_friction, state,
+                                 horn_u, horn_v, horn_u.shape[0], chain, dt, until_record, every, out,
+                                 0)[1]  # fmt: skip
 
     return advance
 
@@ -363,7 +384,6 @@ def verlet_drive_kernel(
     As `verlet_kernel`, with the tip at step s the closed form of `schedule` (a drive's
     `schedule()`, drive.py) at t = s dt, computed inside, CHUNK_STEPS steps at a time.
     """
-    EFFECTS = KernelEffects(damping, precompression, nontensile_damping, plasticity, holder_friction)
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def advance(state, schedule, chain, dt, step0, steps, every, out):  # compiled by numba
@@ -374,8 +394,9 @@ def verlet_drive_kernel(
         while done < steps:
             count = min(CHUNK_STEPS, steps - done)
             drive_steps(schedule, dt, step0 + done + 1, count, horn_u, horn_v)
-            until_record, written = _steps_and_record(EFFECTS, state, horn_u, horn_v, count, chain, dt, until_record,
-                                                      every, out, written)  # fmt: skip
+            until_record, written = _steps_and_record(damping, precompression, nontensile_damping, plasticity,
+                                                      holder_friction, state, horn_u, horn_v, count, chain, dt,
+                                                      until_record, every, out, written)  # fmt: skip
             done += count
         return written
 

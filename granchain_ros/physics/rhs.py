@@ -20,17 +20,20 @@ from .kernels import KernelEffects, contact_forces, holder_force
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def derivative(effects, t, y, schedule, chain, force, out, u, v):  # noqa: ANN001, ANN201
+def derivative(damping, precompression, nontensile_damping, plasticity, holder_friction, t, y, schedule, chain, force,  # noqa: ANN001, ANN201
+               out, u, v):  # noqa: ANN001  # fmt: skip
     """out = dy/dt at (t, y) for the drive `schedule`; `force` receives the N+1 contact forces.
 
     u, v are scratch arrays of N (copying into scratch arrays is three times faster than slicing y for short chains).
     """
     hu, hv = drive_at(t, schedule)
-    derivative_at_tip(effects, hu, hv, y, chain, force, out, u, v)
+    derivative_at_tip(damping, precompression, nontensile_damping, plasticity, holder_friction, hu, hv, y, chain, force,
+                      out, u, v)  # fmt: skip
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def derivative_at_tip(effects, horn_u, horn_v, y, chain, force, out, u, v):  # noqa: ANN001, ANN201
+def derivative_at_tip(damping, precompression, nontensile_damping, plasticity, holder_friction, horn_u, horn_v, y,  # noqa: ANN001, ANN201
+                      chain, force, out, u, v):  # noqa: ANN001  # fmt: skip
     """`derivative` with the tip given (displacement horn_u [m], velocity horn_v [m/s] at the time meant).
 
     The adaptive kernel evaluates the tip at all the stage times of a step first (independent
@@ -40,12 +43,14 @@ def derivative_at_tip(effects, horn_u, horn_v, y, chain, force, out, u, v):  # n
     for i in range(n):
         u[i] = y[i]
         v[i] = y[n + i]
-    contact_forces(effects, u, v, v, horn_u, horn_v, chain, 0.0, force, False)
+    contact_forces(damping, precompression, nontensile_damping, plasticity, u, v, v, horn_u, horn_v, chain, 0.0, force,
+                   False)  # fmt: skip
     inv_m, holder = chain.inverse_mass, chain.holder
     drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
     for i in range(n):
         out[i] = v[i]
-        out[n + i] = (force[i] - force[i + 1] - holder_force(effects, v[i], drag, friction, inverse_slip)) * inv_m
+        holder_i = holder_force(holder_friction, v[i], drag, friction, inverse_slip)
+        out[n + i] = (force[i] - force[i + 1] - holder_i) * inv_m
 
 
 def scipy_rhs(schedule: np.ndarray, chain: KernelChain, effects: KernelEffects) -> Callable:
@@ -55,7 +60,7 @@ def scipy_rhs(schedule: np.ndarray, chain: KernelChain, effects: KernelEffects) 
 
     def f(t: float, y: np.ndarray) -> np.ndarray:
         out = np.empty_like(y)
-        derivative(effects, t, y, schedule, chain, force, out, u, v)
+        derivative(*effects, t, y, schedule, chain, force, out, u, v)
         return out
 
     return f

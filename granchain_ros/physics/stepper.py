@@ -106,9 +106,9 @@ class ChainStepper:
 
     def start(self, horn_u: float, horn_v: float) -> Block:
         """Set the accelerations for the tip motion at t = 0; return the t = 0 sample."""
-        contact_forces(self._flags, self.u, self.v, self.a, float(horn_u), float(horn_v), self._chain, 0.0, self.force,
-                       True)  # fmt: skip
-        accelerations(self._flags, self.force, self.v, self._chain, self.a)
+        contact_forces(*self._flags.contact, self.u, self.v, self.a, float(horn_u), float(horn_v), self._chain, 0.0,
+                       self.force, True)  # fmt: skip
+        accelerations(self._flags.holder_friction, self.force, self.v, self._chain, self.a)
         self.started = True
         return Block(
             t=np.zeros(1),
