@@ -5,6 +5,7 @@ also puts them into FILE, stamped with the machine and the date)."""
 from __future__ import annotations
 
 import math
+import os
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -197,14 +198,36 @@ def _min_time(fn: Callable[[], None], repeats: int) -> float:
     return min(times)
 
 
-def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | None = None, emit: Emit = print) -> dict:
-    """Wall time of `granchain run` (the node graph) against `granchain simulate` for one scene.
+#: The goals of issue 16 for the node graph: in one process, run / simulate and run --rerun / run (paper-6, 600 us).
+PIPELINE_GOALS = {"run": 1.3, "rerun": 1.2}
 
-    Two measurements, both in this one benchmark run, each after a warm-up, minimum of
-    `repeats`: the two commands as a user types them (separate processes: imports, start-up,
-    graph set-up and teardown included), and the two paths called in this process (the
-    graph's own overhead over the solve). simulate's time includes its summary analysis, as
-    the graph's includes its spectrum node.
+
+def _side_by_side(first: Callable[[], object], second: Callable[[], object], repeats: int) -> dict:
+    """Both after a warm-up, then `repeats` rounds timing one and the other in turn [s]: minima and per-round ratios."""
+    first(), second()
+    a, b, kept = [], [], []
+    for _ in range(repeats):
+        for times, fn in ((a, first), (b, second)):
+            start = time.perf_counter()
+            out = fn()
+            times.append(time.perf_counter() - start)
+        kept.append(out)
+    ratios = [y / x for x, y in zip(a, b, strict=True)]
+    return {"first_s": min(a), "second_s": min(b), "ratio": min(b) / min(a), "low": min(ratios), "high": max(ratios),
+            "best_second": kept[int(np.argmin(b))]}  # fmt: skip
+
+
+def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | None = None, emit: Emit = print) -> dict:
+    """Wall time of `granchain run` (the node graph) against `granchain simulate` for one scene, and of `--rerun`.
+
+    Two measurements, both in this one benchmark run, each after a warm-up, `repeats` rounds
+    timing the two in turn: the two commands as a user types them (separate processes:
+    imports, start-up, graph set-up and teardown included), and the two paths called in this
+    process (the graph's own overhead over the solve). simulate's time includes its summary
+    analysis, as the graph's includes its spectrum node. Then the graph with `--rerun FILE.rrd`
+    against the same graph without, the same two ways. Prints minimum times, the ratio of the
+    minima and the lowest and highest ratio of a single round, against `PIPELINE_GOALS`, and
+    where the fastest in-process run spent its time (`RunResult.phases`).
     """
     import subprocess
     import sys
@@ -225,53 +248,52 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
         r = simulate(scene)
         summarize(r.t, r.v, r.horn_v, scene)
 
-    def run_nodes() -> None:
-        result = run_graph(scene)
-        if result.errors or any(result.gaps.values()):
-            raise RuntimeError(f"the graph reported {result.errors or result.gaps}")
+    def graph(**options: object) -> Callable[[], object]:
+        def run() -> object:
+            result = run_graph(scene, **options)
+            if result.errors or any(result.gaps.values()):
+                raise RuntimeError(f"the graph reported {result.errors or result.gaps}")
+            return result
 
-    rows = {}
-    for label, sim, graph in (
-        ("commands", command("simulate"), command("run")),
-        ("in-process", run_simulate, run_nodes),
-    ):
-        sim()
-        graph()
-        sim_s = _min_time(sim, repeats)
-        run_s = _min_time(graph, repeats)
-        rows[label] = {"simulate_s": sim_s, "run_s": run_s, "ratio": run_s / sim_s}
-    emit(f"{scene.name}, {scene.duration * 1e6:.0f} us simulated; minimum of {repeats} after a warm-up.")
-    emit("")
-    emit("| | simulate [s] | run [s] | run / simulate |")
-    emit("|---|---|---|---|")
-    for label, row in rows.items():
-        emit(f"| {label} | {row['simulate_s']:.3f} | {row['run_s']:.3f} | {row['ratio']:.2f} |")
+        return run
 
-    # The cost of the Rerun views (--rerun FILE.rrd) against the same graph without them, side by side.
     with tempfile.TemporaryDirectory() as folder:
         rrd = str(Path(folder) / "bench.rrd")
+        rows = {
+            "commands (separate processes)": _side_by_side(command("simulate"), command("run"), repeats),
+            "in one process": _side_by_side(run_simulate, graph(), repeats),
+        }
+        cost = {
+            "commands (separate processes)": _side_by_side(command("run"), command("run", f"--rerun={rrd}"), repeats),
+            "in one process": _side_by_side(graph(), graph(rerun={"rrd": rrd}), repeats),
+        }
 
-        def run_viewed() -> None:
-            result = run_graph(scene, rerun={"rrd": rrd})
-            if result.errors:
-                raise RuntimeError(f"the graph reported {result.errors}")
+    def spread(row: dict) -> str:
+        return f"{row['ratio']:.2f} ({row['low']:.2f}-{row['high']:.2f})"
 
-        cost = {}
-        for label, plain, viewed in (
-            ("commands", command("run"), command("run", f"--rerun={rrd}")),
-            ("in-process", run_nodes, run_viewed),
-        ):
-            plain()
-            viewed()
-            plain_s, viewed_s = _min_time(plain, repeats), _min_time(viewed, repeats)
-            cost[label] = {"run_s": plain_s, "rerun_s": viewed_s, "ratio": viewed_s / plain_s}
+    emit(f"{scene.name}, {scene.duration * 1e6:.0f} us simulated; {repeats} rounds after a warm-up, each timing the "
+         "two in turn: minimum times, the ratio of the minima and in brackets the lowest and highest ratio of one "
+         "round.")  # fmt: skip
     emit("")
-    emit("| | run [s] | run --rerun [s] | rerun / run |")
-    emit("|---|---|---|---|")
+    emit("| | simulate [s] | run [s] | run / simulate | goal |")
+    emit("|---|---|---|---|---|")
+    for label, row in rows.items():
+        goal = f"<= {PIPELINE_GOALS['run']}" if label == "in one process" else ""
+        emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
+    emit("")
+    emit("| | run [s] | run --rerun [s] | rerun / run | goal |")
+    emit("|---|---|---|---|---|")
     for label, row in cost.items():
-        emit(f"| {label} | {row['run_s']:.3f} | {row['rerun_s']:.3f} | {row['ratio']:.2f} |")
-    rows["rerun"] = cost
-    return rows
+        goal = f"<= {PIPELINE_GOALS['rerun']}" if label == "in one process" else ""
+        emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
+    phases = rows["in one process"]["best_second"].phases
+    emit("")
+    emit("The fastest in-process run: " + ", ".join(f"{name} {seconds * 1e3:.0f} ms" for name, seconds in
+         phases.items()) + " (start: nodes made and taken through their transitions, up to the fire; run: to the "
+         "last block and the spectrum; end: draining and teardown).")  # fmt: skip
+    for row in (*rows.values(), *cost.values()):
+        row.pop("best_second")
+    return {"graph": rows, "rerun": cost, "phases": phases}
 
 
 def _interpolated_cost(points: list[tuple[float, float]], error: float) -> float:
@@ -633,3 +655,85 @@ def sweep_throughput(
          f">= {BATCH_GOAL:g}x one at a time)")  # fmt: skip
     rows["batch_over_plain"] = ratio
     return rows
+
+
+#: The calibration's goal on this 2-core machine (issue 14): a 6-sphere, 300 us session, two keys.
+CALIBRATE_GOAL = 30.0  # s
+
+
+def _measured_scene(scene: Scene, velocity: np.ndarray, rate: float) -> Scene:
+    """`scene` driven by the tip velocity `velocity` [m/s] sampled at `rate` [Hz] (`Scene.driven_by`)."""
+    from .physics.measured import SampledDrive
+
+    return scene.driven_by(SampledDrive(velocity, rate, source="synthetic.csv"))
+
+
+def calibrate_benchmark(repeats: int = 1, emit: Emit = print) -> dict:
+    """`granchain calibrate`'s work on a synthetic session, and what the measured drive costs in accuracy.
+
+    The session: paper-6 (6 spheres, resonant horn) simulated for 300 us from damping 0.40 N s/m
+    and precompression 0.018 N (away from the paper's 0.32 and 0.012), both channels sampled at
+    10 MHz with 1 mm/s rms of white noise; the two keys fitted from the paper's values. Then the
+    accuracy of the measured drive: the closed-form burst against the same burst sampled at
+    10 MHz, without and with 1 mm/s rms noise, as the relative L2 of the output.
+    """
+    from .analysis.calibration import Data, calibrate, calibration_scene
+
+    rate, duration, noise = 10.0e6, 300e-6, 1.0e-3
+    truth = {"damping": 0.40, "precompression": 0.018}
+    base = load_scene("paper-6")
+    true_scene = base.replaced({**truth, "duration": duration + 5 / rate})
+    run = simulate(true_scene)
+    k = int(round(true_scene.output_rate / rate))
+    rng = np.random.default_rng(14)
+    tip = run.horn_v[::k] + noise * rng.standard_normal(len(run.horn_v[::k]))
+    out = run.output[::k] + noise * rng.standard_normal(len(run.output[::k]))
+    samples = int(round(duration * rate))
+    short = base.replaced({"duration": duration})
+    scene = calibration_scene(short, rate, samples / rate, _measured_scene(short, tip, rate).sampled_drive)
+    data = Data(out[: samples + 1], rate, input=tip[: samples + 1])
+    walls, result = [], None
+    for _ in range(repeats):
+        started = time.perf_counter()
+        result = calibrate(scene, list(truth), data)
+        walls.append(time.perf_counter() - started)
+    one = _min_time(lambda: simulate(result.scene), 3)
+    wall = min(walls)
+    per = wall / result.evaluations
+    emit(f"paper-6, 6 spheres, {duration * 1e6:.0f} us at {rate / 1e6:g} MHz, {noise * 1e3:g} mm/s rms noise on "
+         f"both channels, keys {', '.join(truth)} fitted from the paper's values; "
+         f"{os.cpu_count()} cores.")  # fmt: skip
+    emit("")
+    emit("| key | true | fitted | 1 sigma | error / sigma |")
+    emit("|---|---|---|---|---|")
+    for key in result.keys:
+        emit(f"| {key.name} | {truth[key.name]:g} | {key.value:.5g} | {key.sigma:.2g} | "
+             f"{(key.value - truth[key.name]) / key.sigma:+.2f} |")  # fmt: skip
+    emit("")
+    emit("| evaluations | wall time | goal | per evaluation | one `simulate` of the window | ratio |")
+    emit("|---|---|---|---|---|---|")
+    met = "met" if wall <= CALIBRATE_GOAL else "missed"
+    emit(f"| {result.evaluations} | {wall:.1f} s | <= {CALIBRATE_GOAL:.0f} s ({met}) | {per * 1e3:.1f} ms "
+         f"| {one * 1e3:.1f} ms | {per / one:.3f} |")  # fmt: skip
+    emit("")
+    emit(f"Residual rms after the fit {result.residual_after * 1e3:.3f} mm/s against the estimated noise floor "
+         f"{result.noise_floor * 1e3:.3f} mm/s ({result.residual_after / result.noise_floor:.2f} x).")  # fmt: skip
+    # what the measured drive costs: closed form against sampled, same scene
+    reference = simulate(base.replaced({"duration": duration})).output
+    t = np.arange(samples + 5) / rate
+    closed = base.horn().tip_motion(t)[1]
+    rows = []
+    noisy = closed + noise * np.random.default_rng(0).standard_normal(len(t))
+    for label, velocity in (("sampled at 10 MHz", closed), ("sampled at 10 MHz + 1 mm/s rms noise", noisy)):
+        twin = simulate(_measured_scene(base.replaced({"duration": duration}), velocity, rate)).output
+        rows.append((label, float(np.linalg.norm(twin - reference) / np.linalg.norm(reference))))
+    emit("")
+    emit("The measured drive's cost in accuracy (paper-6, 300 us): the output driven by the burst sampled at "
+         "10 MHz against the closed-form burst, relative L2.")  # fmt: skip
+    emit("")
+    emit("| drive | relative L2 of the output |")
+    emit("|---|---|")
+    for label, l2 in rows:
+        emit(f"| {label} | {l2:.2e} |")
+    return {"evaluations": result.evaluations, "wall": wall, "per_evaluation": per, "simulate": one,
+            "accuracy": dict(rows)}  # fmt: skip

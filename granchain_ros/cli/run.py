@@ -13,8 +13,10 @@ from ..errors import OptionError, SceneError
 from .common import (
     EXIT_INTERRUPTED,
     ProgressBar,
+    add_compression_argument,
     add_exaggeration_argument,
     add_scene_arguments,
+    check_record_options,
     check_run_memory,
     held_outputs,
     overrides,
@@ -34,14 +36,24 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", metavar="FILE.npz", help="write the vibrometer channels t, input, output (SI units)")
     p.add_argument("--plot", metavar="FILE.png", help="write a waveform and spectrum figure")
     p.add_argument("--verbose", action="store_true", help="show the nodes' info messages")
-    p.add_argument("--record", metavar="NAME", help="record every topic of the graph: NAME.mcap one file, another new "
-                   "name a bag folder (rosbag2 MCAP)")  # fmt: skip
+    p.add_argument("--record", metavar="NAME", help="record what a lab keeps (drive, vibrometer channels, spectrum, "
+                   "the chain state at 1 MS/s, clock, health): NAME.mcap one file, another new name a bag folder "
+                   "(rosbag2 MCAP)")  # fmt: skip
+    kept = p.add_mutually_exclusive_group()
+    kept.add_argument("--record-all", action="store_true", help="with --record: every topic of the graph at full rate "
+                      "(the chain state at every output sample, sampled tip motion)")  # fmt: skip
+    kept.add_argument("--record-topics", nargs="+", metavar="TOPIC", help="with --record: these topics (relative to "
+                      "the namespace, or absolute)")  # fmt: skip
+    add_compression_argument(p)
     p.add_argument("--overwrite", action="store_true", help="with --record: replace an existing file or bag")
     p.add_argument("--source", type=source_argument, metavar="file:PATH|replay:SESSION",
                    help="replace the virtual rig by a vibrometer export or a recorded session")  # fmt: skip
     p.add_argument("--sensitivity", type=positive_float, metavar="(m/s)/V", help="for --source file: a file of volts")
     p.add_argument("--instruments", metavar="lab.yaml", help="run against the real instruments in this file")
     p.add_argument("--dry-run", action="store_true", help="with --instruments: only query identities (*IDN?)")
+    p.add_argument("--twin", nargs="?", const="", default=None, metavar="CALIBRATED.yaml",
+                   help="add the live twin: a chain (this scene, or a calibrated one) driven by the measured input "
+                   "channel, publishing twin/output/velocity and twin/residual")  # fmt: skip
     p.add_argument("--rerun", metavar="FILE.rrd", help="log waveforms, spectra and the chain for the Rerun viewer")
     p.add_argument("--rerun-spawn", action="store_true", help="open a local Rerun viewer (when installed)")
     p.add_argument("--rerun-connect", metavar="URL", help="stream to a running Rerun viewer")
@@ -95,6 +107,10 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
     if args.duration is not None:
         scene_overrides["duration"] = args.duration
     scene = load_scene(args.scene, scene_overrides)
+    if scene.measured is not None:
+        raise SceneError("horn.drive.measured", scene.measured.path, "granchain run drives its chain through the horn "
+                         "node's model burst; run a measured drive with granchain simulate, or play the record with "
+                         "--source file:RECORD and drive a twin with it (--twin SCENE)")  # fmt: skip
     lab = None
     if args.instruments:
         from ..instruments.lab import load_lab
@@ -112,8 +128,8 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
     elif scene.default_solver.method != "verlet" and not (lab is not None and lab.digitizer is not None):
         raise SceneError("solver.method", scene.default_solver.method,
                          "granchain run steps the chain node with verlet; use granchain simulate")  # fmt: skip
-    if args.overwrite and not args.record:
-        raise OptionError("--overwrite", True, "goes with --record NAME (it replaces an existing recording)")
+    check_record_options(args)
+    twin = _twin_scene(args, scene, lab)
     from ..nodes.graph import rig_arguments
 
     rig_arguments(args.namespace, args.ros_args)  # checked before anything starts
@@ -133,6 +149,9 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
             namespace=args.namespace,
             ros_arguments=args.ros_args,
             overwrite=args.overwrite,
+            record_topics=_recorded_topics(args),
+            compression=args.compression,
+            twin=twin,
         )
     signals.saving()  # from here on a signal is counted, not acted on: what the graph produced is written first
     print(
@@ -162,6 +181,13 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
         counts = sum(c for _, c in recorded.topics.values())
         print(f"  recorded                         {counts} messages on {len(recorded.topics)} topics to "
               f"{args.record}, gaps {sum(recorded.gaps.values())}")  # fmt: skip
+    if twin is not None:
+        residual, output = result.twin_residual_rms, result.twin_output_rms
+        if result.twin_samples and output:
+            print(f"  twin residual rms                {residual:.4g} m/s = {residual / output:.3g} x the output rms "
+                  f"{output:.4g} m/s ({result.twin_samples} samples; twin {twin.name})")  # fmt: skip
+        else:
+            print(f"  twin residual                    none compared (twin {twin.name})")
     for name, message in result.errors.items():
         print(f"  error from {name}: {message}")
     if args.out and len(result.t):
@@ -173,6 +199,35 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
     if result.interrupted or signals.received:
         return EXIT_INTERRUPTED
     return 1 if result.errors else 0
+
+
+def _recorded_topics(args: argparse.Namespace) -> list[str]:
+    """The recorder's topics: --record-topics, every topic of the graph (--record-all), or [] (what a lab keeps)."""
+    if args.record_topics:
+        return list(args.record_topics)
+    if args.record_all:
+        from ..nodes.recorder import GRAPH_TOPICS
+
+        return list(GRAPH_TOPICS)
+    return []
+
+
+def _twin_scene(args: argparse.Namespace, scene: object, lab: object) -> object:
+    """The twin's scene for --twin [CALIBRATED.yaml] (None without --twin); refused with one line when the input
+    channel it needs cannot come: a lab file whose digitizer does not record it."""
+    if args.twin is None:
+        return None
+    from ..physics import load_scene
+
+    digitizer = getattr(lab, "digitizer", None)
+    if digitizer is not None and "input" not in digitizer.channels:
+        raise OptionError("--twin", args.twin or True, f"needs the input channel (the horn tip), and the digitizer of "
+                          f"{args.instruments} does not record it: configure digitizer.channels.input "
+                          "(docs/lab.example.yaml)")  # fmt: skip
+    twin = load_scene(args.twin) if args.twin else scene
+    if twin.default_solver.method != "verlet":
+        raise SceneError("solver.method", twin.default_solver.method, "the twin steps with verlet")
+    return twin
 
 
 def _rerun_parameters(args: argparse.Namespace) -> dict | None:

@@ -2,8 +2,9 @@
 
 Each scene keeps its own chain length, time step, duration, output decimation, stiffnesses,
 static overlaps, damping, plastic constants and history, holder and drive (the closed form
-of `drive.drive_steps`, evaluated inside, a chunk of steps at a time, as the single-scene
-kernel does). Scenes are grouped by effect set, and each group runs in one call of a kernel
+of `drive.drive_steps`, evaluated inside, a chunk of steps at a time, as the single-scene kernel
+does; or a measured drive's samples, `measured.sampled_steps`, the same numbers `simulate` feeds
+its chain with). Scenes are grouped by effect set, and each group runs in one call of a kernel
 compiled for that set (the same `verlet_steps` as the single-scene kernels, with the flags as
 compile-time constants), with `prange` over the scenes of the batch: in parallel when numba has
 more than one thread. The numbers are bit for bit those of `simulate` (same steps, same tip).
@@ -24,6 +25,7 @@ from numba import njit, prange
 from .contact import PLASTIC_ROWS, KernelChain, chain_constants
 from .drive import SCHEDULE_COLUMNS, drive_at, drive_steps
 from .kernels import CHUNK_STEPS, KernelEffects, accelerations, contact_forces, kernel_effects, verlet_steps
+from .measured import sampled_at, sampled_steps
 from .scene import Scene
 from .solver import Solver
 
@@ -50,25 +52,32 @@ def batch_kernel(
 ) -> Callable:
     """Compiled batch integrator for one effect set (flags in KERNEL_EFFECTS order).
 
-    run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite, plastic,
-    holder) integrates scene s of the batch from rest for steps[s] steps, writing every every[s]-th
+    run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, sampled, rates, out_horn, out_first, out_last,
+        finite, plastic, holder)
+    integrates scene s of the batch from rest for steps[s] steps, writing every every[s]-th
     step (and t = 0) into row s of the out_* arrays. k, d0 are padded (S, Nmax+1); schedules
-    (S, 1, SCHEDULE_COLUMNS) holds each scene's drive (`Horn.schedule`); plastic (S, PLASTIC_ROWS,
-    Nmax+1) each scene's plastic constants and history at rest (`ChainConstants.plastic_constants`:
-    each scene moves its own copy), holder (S, 3) each scene's `KernelChain.holder`.
+    (S, 1, SCHEDULE_COLUMNS) holds each scene's model drive (`Scene.drive_schedule`); a scene
+    with rates[s] > 0 is driven by its measured drive instead, whose tables (velocity, slope,
+    displacement: `SampledDrive.tables`) are sampled[s] (S, 3, Lmax, padded) at rates[s] [Hz];
+    plastic (S, PLASTIC_ROWS, Nmax+1) each scene's plastic constants and history at rest
+    (`ChainConstants.plastic_constants`: each scene moves its own copy), holder (S, 3) each
+    scene's `KernelChain.holder`.
     """
 
     @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-    def run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite, plastic,
-            holder):  # compiled  # fmt: skip
+    def run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, sampled, rates, out_horn, out_first, out_last,
+            finite, plastic, holder):  # compiled by numba  # fmt: skip
         for s in prange(spheres.shape[0]):
             n = spheres[s]
             u, v, a, force = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n + 1)
             horn_u, horn_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
             ks, d0s, lam_s, inv_m_s, h = k[s, : n + 1], d0[s, : n + 1], lam[s], inv_m[s], dt[s]
             plastic_s, holder_s = plastic[s, :, : n + 1].copy(), holder[s].copy()
-            schedule = schedules[s]
-            hu, hv = drive_at(0.0, schedule)
+            schedule, tables, rate = schedules[s], sampled[s], rates[s]
+            if rate > 0.0:
+                hu, hv = sampled_at(0.0, tables[0], tables[1], tables[2], 0, 1.0 / rate)
+            else:
+                hu, hv = drive_at(0.0, schedule)
             chain = KernelChain(ks, d0s, lam_s, inv_m_s, plastic_s, holder_s)
             contact_forces(damping, precompression, nontensile_damping, plasticity, u, v, a, hu, hv, chain, 0.0, force,
                            True)  # fmt: skip
@@ -79,7 +88,10 @@ def batch_kernel(
             done = 0
             while done < steps[s]:
                 count = min(CHUNK_STEPS, steps[s] - done)
-                drive_steps(schedule, h, done + 1, count, horn_u, horn_v)
+                if rate > 0.0:
+                    sampled_steps(tables[0], tables[1], tables[2], 0, rate, h, done + 1, count, horn_u, horn_v)
+                else:
+                    drive_steps(schedule, h, done + 1, count, horn_u, horn_v)
                 i = 0
                 while i < count:
                     m = min(until_record, count - i)
@@ -136,6 +148,9 @@ def _run_group(flags: KernelEffects, members: list[tuple[Scene, Solver]]) -> lis
     steps = np.array([g.steps for g in grids], dtype=np.int64)
     every = np.array([g.every for g in grids], dtype=np.int64)
     schedules = np.zeros((count, 1, SCHEDULE_COLUMNS))
+    drives = [scene.sampled_drive for scene in scenes]
+    sampled = np.zeros((count, 3, max([d.samples for d in drives if d is not None], default=1)))
+    rates = np.zeros(count)
     plastic, holder = np.zeros((count, PLASTIC_ROWS, nmax + 1)), np.ones((count, 3))
     for i, scene in enumerate(scenes):
         c = chain_constants(scene)
@@ -144,13 +159,18 @@ def _run_group(flags: KernelEffects, members: list[tuple[Scene, Solver]]) -> lis
         chain = c.arrays()
         plastic[i, :, : n + 1], holder[i] = chain.plastic, chain.holder
         lam[i], inv_m[i], dt[i] = c.damping, 1.0 / c.mass, grids[i].dt
-        schedules[i] = scene.horn().schedule()
+        if drives[i] is None:
+            schedules[i] = scene.drive_schedule()
+        else:
+            drives[i].check(scene.drive.frequency, scene.duration, grids[i].dt)
+            sampled[i, :, : drives[i].samples] = drives[i].tables
+            rates[i] = drives[i].sample_rate
     samples = steps // every + 1
     width = int(samples.max())
     out_horn, out_first, out_last = (np.zeros((count, width)) for _ in range(3))
     finite = np.zeros(count, dtype=np.bool_)
-    batch_kernel(*flags)(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, out_horn, out_first, out_last, finite,
-                         plastic, holder)  # fmt: skip
+    batch_kernel(*flags)(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, sampled, rates, out_horn, out_first,
+                         out_last, finite, plastic, holder)  # fmt: skip
     results = []
     for i, scene in enumerate(scenes):
         m = int(samples[i])

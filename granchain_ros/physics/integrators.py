@@ -116,7 +116,7 @@ class GeneralIntegration(Integration):
         super().__init__(scene, solver, grid)
         self.flags = kernel_effects(scene)
         self.horn = scene.horn()
-        self.schedule = self.horn.schedule()
+        self.schedule = scene.drive_schedule()
         constants = chain_constants(scene)
         self.chain = constants.arrays()  # its plastic history is the integration's, moved at accepted steps
         self.output_chain = constants.arrays()  # the history as the output samples see it (`_grid_outputs`)
