@@ -2,10 +2,12 @@
 
 Most cases run in batches: one child process calls `granchain_ros.cli.main` once per case, with
 its stdout and stderr (the file descriptors, so that rcl's own logging is caught too) captured
-per case; the child's peak memory comes from `os.wait4`. Each refused case must answer exit 2
-with exactly one line ``granchain: <kind> error: ...`` naming what was wrong, print nothing
-else (no progress bar, no [WARN], no traceback) and take less than 30 s; each batch must stay
-under 2 GB. Outputs that existed before a refused command must be unchanged after it.
+per case; the child's peak memory is its own VmHWM (/proc/self/status; not `wait4`'s ru_maxrss, which
+starts at the forking parent's peak: pytest's own, once earlier tests have compiled big kernels).
+Each refused case must answer exit 2 with exactly one line ``granchain: <kind> error: ...``
+naming what was wrong, print nothing else (no progress bar, no [WARN], no traceback) and take
+less than 30 s; each batch must stay under 2 GB. Outputs that existed before a refused command
+must be unchanged after it.
 Node executables, concurrent writers and signals need processes of their own.
 """
 
@@ -61,7 +63,8 @@ for case in cases:
                         "err": err.read().decode("utf-8", "replace"), "seconds": seconds})
     for k, v in saved_env.items():
         os.environ.pop(k, None) if v is None else os.environ.__setitem__(k, v)
-json.dump(results, open(sys.argv[2], "w"))
+peak = int(open("/proc/self/status").read().split("VmHWM:")[1].split()[0]) * 1024  # kB
+json.dump({"results": results, "peak_bytes": peak}, open(sys.argv[2], "w"))
 """
 
 
@@ -78,14 +81,13 @@ def run_batch(cases: list[dict], folder: Path) -> list[dict]:
     proc = subprocess.Popen([PYTHON, "-c", RUNNER, str(spec), str(answers)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE)  # fmt: skip
     started = time.perf_counter()
-    _, status, usage = os.wait4(proc.pid, 0)
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    out, err = proc.stdout.read().decode(), proc.stderr.read().decode()
+    out, err = (text.decode() for text in proc.communicate())
     assert proc.returncode == 0 and answers.exists(), out + err
-    peak = usage.ru_maxrss * 1024
+    answer = json.loads(answers.read_text())
+    peak = answer["peak_bytes"]
     assert peak < MEMORY, f"the batch took {peak / 2**30:.2f} GB"
     assert time.perf_counter() - started < SECONDS * len(cases)
-    return json.loads(answers.read_text())
+    return answer["results"]
 
 
 def check(cases: list[dict], results: list[dict]) -> None:

@@ -125,7 +125,7 @@ def test_an_integer_for_a_float_parameter_runs(module: str, argument: str, up: s
     finally:
         proc.send_signal(signal.SIGINT)
         _, rest = proc.communicate(timeout=30)
-    assert proc.returncode == 0 and "Traceback" not in rest
+    assert proc.returncode == 0 and "Traceback" not in rest, f"exit {proc.returncode}: {rest}"
 
 
 def test_integers_for_floats_from_overrides_arguments_and_params_files(context, tmp_path: Path) -> None:  # noqa: ANN001

@@ -457,10 +457,16 @@ def _stage_tips(c, lo, hi, t, h, schedule, tips):  # noqa: ANN001, ANN202
     drive_times(schedule, times, tips[0, lo:hi], tips[1, lo:hi])
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _dop853_dense(damping, precompression, nontensile_damping, plasticity, holder_friction, t, h, y, y_new, stages,  # noqa: ANN001, ANN202
                   dense, tmp, schedule, tips, chain, force, su, sv):  # noqa: ANN001  # fmt: skip
-    """The 7th-order dense output of a dop853 step from t to t + h: three more stages, then its 7 rows."""
+    """The 7th-order dense output of a dop853 step from t to t + h: three more stages, then its 7 rows.
+
+    Out of line, with the effect flags as ordinary arguments (one compiled function for every effect set):
+    it runs at most once per step, and inlined at its three call sites it tripled the adaptive kernels'
+    compile time (numba copies an inlined function's code into each site). Fresh-cache first compile,
+    paper-3: dopri5 100 -> 45 s, dop853 112 -> 34 s.
+    """
     _stage_tips(DOP853_C, DOP853_STAGES, DOP853_ALL_STAGES, t, h, schedule, tips)
     for s in range(DOP853_STAGES, DOP853_ALL_STAGES):
         _combine(DOP853_A, s, y, h, stages, tmp)
