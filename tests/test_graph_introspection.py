@@ -136,11 +136,15 @@ def test_what_the_graph_does_not_have_is_one_line_exit_2(domain, capsys):
 
 def test_a_run_is_seen_only_when_discoverable(domain, capsys):
     for flags, seen in (((), False), (("--discoverable",), True)):
-        proc = start_run("paper-3", "--duration", "50e-3", *flags)
+        # 0.5 s of simulated time (about 20 s here): the run outlives `list`'s 3-4 s of discovery, which a 50 ms
+        # run (3-4 s from its first progress line) did not always do on a fast machine.
+        proc = start_run("paper-3", "--duration", "0.5", *flags)
         try:
             code, out, _ = run(capsys, "list")
+            alive = proc.poll() is None
         finally:
             proc.send_signal(signal.SIGINT)
             proc.communicate(timeout=60)
         assert code == 0
+        assert alive, "the run ended before the listing did"
         assert ("  /chain\n" in out and "/vibrometer/output/velocity" in out) is seen, out
