@@ -209,11 +209,7 @@ def record_plastic_history(precompression, horn_u, y, chain):  # noqa: ANN001, A
         d = left - right
         if precompression:
             d += d0[j]
-        if d > plastic[YIELD_OVERLAP, j] and d > plastic[MAX_OVERLAP, j]:
-            plastic[MAX_OVERLAP, j] = d
-            plastic[UNLOADING_STIFFNESS, j], plastic[RESIDUAL_OVERLAP, j] = unloading_curve(
-                k[j], plastic[YIELD_OVERLAP, j], plastic[YIELD_FORCE, j], plastic[PLASTIC_SLOPE, j], d
-            )
+        plastic_force(d, k[j], plastic, j, True)  # the one place the history moves; its force is not needed here
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
