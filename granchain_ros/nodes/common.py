@@ -464,6 +464,11 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
         return 2
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        # rclpy's Ctrl-C handler shuts the context down; an executor building its wait set at that moment raises
+        # RCLError ("the given context is not valid"): that is the same Ctrl-C, not a failure.
+        if rclpy.ok():
+            raise
     finally:
         if node is not None:
             node.destroy_node()
