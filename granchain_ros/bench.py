@@ -14,11 +14,10 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from .physics import load_scene, simulate
+from .physics import ChainStepper, load_scene, simulate
 from .physics.contact import chain_constants
 from .physics.scene import Scene
 from .physics.simulate import horn_steps
-from .physics.stepper import ChainStepper
 
 #: Where a benchmark writes its Markdown lines.
 Emit = Callable[[str], None]
@@ -443,7 +442,7 @@ def numpy_rhs(scene: Scene) -> Callable[[float, np.ndarray], np.ndarray]:
 
     y = [u_1..u_N, v_1..v_N]; the contacts are vectorised; the horn tip is the resonator's closed
     form written out in numpy (complex phasor for the steady part, the damped transient that starts
-    the tip at rest, the free ring-down after the burst). Same physics as `physics.rhs.derivative`
+    the tip at rest, the free ring-down after the burst). Same physics as `physics.model.derivative`
     (tests/test_integrators.py holds the two together).
     """
     c = chain_constants(scene)
@@ -495,7 +494,7 @@ def numpy_peers(scene: Scene, reference, repeats: int, emit: Emit) -> dict[str, 
     from scipy.integrate import solve_ivp
 
     from .analysis.errors import output_errors
-    from .physics.integrators import tolerances
+    from .physics.methods.base import tolerances
 
     grid = scene.time_grid()
     t_eval = grid.sample_times()
@@ -529,7 +528,7 @@ def numpy_peers(scene: Scene, reference, repeats: int, emit: Emit) -> dict[str, 
 
 def effects(scene_name: str, repeats: int = 5, emit: Emit = print) -> list[dict]:
     """Cost per step of the Verlet kernel for each effect set: effects not called for cost nothing."""
-    from .physics.kernels import KERNEL_EFFECTS
+    from .physics.model import KERNEL_EFFECTS
 
     base = load_scene(scene_name)
     steps = 400_000

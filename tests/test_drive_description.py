@@ -24,9 +24,8 @@ from granchain_ros.nodes.common import latched_qos, reader_qos, stream_qos
 from granchain_ros.nodes.convert import from_field
 from granchain_ros.nodes.graph import run_graph
 from granchain_ros.nodes.horn import DRIVE_TOPIC, SCHEDULE_FIELDS, TIP_TOPIC, message_schedule, schedule_message
-from granchain_ros.physics import load_scene, simulate
+from granchain_ros.physics import ChainStepper, load_scene, simulate
 from granchain_ros.physics.drive import HornDrive, ToneBurst
-from granchain_ros.physics.stepper import ChainStepper
 
 SAMPLED = ["-p", "publish:=samples"]  # the horn's tip motion at every step instead of the description
 

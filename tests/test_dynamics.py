@@ -11,7 +11,8 @@ from granchain_ros.analysis.nesterenko import (
     solitary_wave_width,
 )
 from granchain_ros.physics import Block, ChainStepper, chain_constants, iter_blocks, load_scene, simulate
-from granchain_ros.physics.kernels import verlet_kernel
+from granchain_ros.physics.methods.verlet import verlet_kernel
+from granchain_ros.physics.model import EffectSet
 
 UNDAMPED = {"effects": ["precompression"], "damping": None, "horn.q_factor": None}
 
@@ -124,7 +125,7 @@ def test_scene_without_contact_damping_matches_damping_zero_exactly():
     np.testing.assert_array_equal(a.v, b.v)
     np.testing.assert_array_equal(a.u, b.u)
     # Two different compiled kernels did it: the effect set picks the code.
-    assert verlet_kernel(False, True) is not verlet_kernel(True, True)
+    assert verlet_kernel(EffectSet(False, True).code) is not verlet_kernel(EffectSet(True, True).code)
 
 
 def test_output_blocks_do_not_depend_on_block_length():

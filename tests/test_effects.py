@@ -16,14 +16,14 @@ import numpy as np
 import pytest
 
 from granchain_ros.analysis.energy import energy_balance
-from granchain_ros.physics import integrators, stepper
+from granchain_ros.physics import ChainStepper
 from granchain_ros.physics.contact import chain_constants
-from granchain_ros.physics.kernels import KernelEffects, contact_force
+from granchain_ros.physics.methods import METHODS, base, verlet
+from granchain_ros.physics.model import EffectSet, contact_force
 from granchain_ros.physics.scene import load_scene
-from granchain_ros.physics.simulate import METHODS, simulate
+from granchain_ros.physics.simulate import simulate
 from granchain_ros.physics.solver import Solver
 from granchain_ros.physics.stability import step_limit
-from granchain_ros.physics.stepper import ChainStepper
 
 GENERAL = ("rk4", "dopri5", "dop853", "scipy_dop853")
 #: Every kernel flag on: the effect set all the tests here run with, so that each method compiles one kernel for them
@@ -46,7 +46,7 @@ def _run(scene, method, initial_velocity, rtol=1e-9):  # noqa: ANN001, ANN202
                 np.concatenate([first.v, rest.v]), np.concatenate([first.force, rest.force]))  # fmt: skip
     solver = Solver(method, dt=scene.default_solver.dt, rtol=rtol)
     grid = scene.time_grid(solver)
-    run = METHODS[method](scene, solver, grid, initial_velocity=initial_velocity)
+    run = METHODS[method].integration(scene, solver, grid, initial_velocity=initial_velocity)
     block = run.advance(grid.samples)
     return block.t, block.u, block.v, block.force
 
@@ -58,12 +58,12 @@ def test_the_nontensile_contact_force_is_never_negative():
     """A closed contact opening fast: Hertz + damping pulls (k d^1.5 + lambda dv < 0); with nontensile_damping 0."""
     plastic = np.zeros((6, 1))
     k, lam, d, dv = 1.0e10, 0.32, 1.0e-9, -1.0  # N/m^1.5, N s/m, m, m/s: k d^1.5 = 3.2e-4 N < 0.32 N
-    pulling = contact_force(*KernelEffects(contact_damping=True).contact, d, dv, k, 0.0, lam, plastic, 0, False)
+    pulling = contact_force(EffectSet(contact_damping=True).code, d, dv, k, 0.0, lam, plastic, 0, False)
     assert pulling == pytest.approx(k * d**1.5 + lam * dv)
     assert pulling < 0.0
-    effects = KernelEffects(contact_damping=True, nontensile_damping=True)
-    assert contact_force(*effects.contact, d, dv, k, 0.0, lam, plastic, 0, False) == 0.0
-    closing = contact_force(*effects.contact, d, 0.1, k, 0.0, lam, plastic, 0, False)
+    effects = EffectSet(contact_damping=True, nontensile_damping=True)
+    assert contact_force(effects.code, d, dv, k, 0.0, lam, plastic, 0, False) == 0.0
+    closing = contact_force(effects.code, d, 0.1, k, 0.0, lam, plastic, 0, False)
     assert closing == pytest.approx(k * d**1.5 + lam * 0.1)
 
 
@@ -116,8 +116,8 @@ def _without_contact_forces(monkeypatch):  # noqa: ANN001, ANN202
         zero = np.zeros_like(c.stiffness)
         return dataclasses.replace(c, stiffness=zero, static_overlap=zero, damping=0.0, yield_overlap=None)
 
-    monkeypatch.setattr(stepper, "chain_constants", free)
-    monkeypatch.setattr(integrators, "chain_constants", free)
+    monkeypatch.setattr(verlet, "chain_constants", free)
+    monkeypatch.setattr(base, "chain_constants", free)
 
 
 @pytest.mark.parametrize("method", ("verlet", *GENERAL))

@@ -50,18 +50,12 @@ def test_without_resonance_the_tip_follows_the_burst():
 
 @pytest.mark.parametrize("q, f_r", [(40.0, 73e3), (5.0, 70e3), (0.8, 73e3), (float("inf"), 73e3)])
 def test_the_numpy_and_numba_closed_forms_agree(q, f_r):
-    """`Horn.tip_motion` (blocks of times) and `tip_at` (one time, what the general integrators' right-hand side
-    calls) give the same tip."""
-    import numba
-
+    """`Horn.tip_motion` (blocks of times, the horn's schedule with its ring-down cut off) and `tip_at` (one time,
+    the burst's coefficients alone, no cut-off) give the same tip."""
     from granchain_ros.physics.drive import tip_at, tip_coefficients
 
-    @numba.njit
     def at(times, c):
-        x, v = np.empty_like(times), np.empty_like(times)
-        for i in range(times.shape[0]):
-            x[i], v[i] = tip_at(times[i], c)
-        return x, v
+        return np.array([tip_at(t, c) for t in times]).T
 
     burst = ToneBurst(73e3, 20, 1e-6)
     horn = Horn(burst, q, f_r)

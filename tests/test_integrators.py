@@ -124,14 +124,14 @@ def test_the_numpy_right_hand_side_of_the_benchmark_is_the_same_physics():
     """bench.numpy_rhs (the right-hand side a user would write in numpy) against the compiled one, at states with
     open and closed contacts, during the burst and in the ring-down, with and without the effects."""
     from granchain_ros.bench import numpy_rhs
-    from granchain_ros.physics.integrators import GeneralIntegration
-    from granchain_ros.physics.rhs import scipy_rhs
+    from granchain_ros.physics.methods.base import GeneralIntegration
+    from granchain_ros.physics.model import scipy_rhs
 
     rng = np.random.default_rng(7)
     for overrides in ({}, {"effects": [], "damping": None, "precompression": None, "horn.q_factor": None}):
         scene = load_scene("paper-6", overrides)
         general = GeneralIntegration(scene, scene.default_solver, scene.time_grid())
-        compiled, user = scipy_rhs(general.schedule, general.chain, general.flags), numpy_rhs(scene)
+        compiled, user = scipy_rhs(general.schedule, general.chain, general.effects), numpy_rhs(scene)
         for t in (1e-6, 100e-6, 273e-6, 400e-6):
             y = np.concatenate([rng.normal(0, 3e-7, 6), rng.normal(0, 0.3, 6)])
             a, b = compiled(t, y), user(t, y)
@@ -188,10 +188,12 @@ def test_simulate_refuses_an_unresolved_auto():
 
 
 def test_every_method_of_the_solver_list_is_in_the_registry():
-    from granchain_ros.physics.simulate import METHODS
+    from granchain_ros.physics.methods import METHODS
+    from granchain_ros.physics.methods.base import Integration
     from granchain_ros.physics.solver import METHODS as NAMES
 
     assert tuple(METHODS) == NAMES
+    assert all(issubclass(m.integration, Integration) for m in METHODS.values())
 
 
 def test_the_reference_cache_is_written_atomically_and_cleans_up_after_a_killed_writer(tmp_path, monkeypatch):

@@ -161,7 +161,7 @@ def test_energy_over_ten_million_steps_without_damping(method, setting):
 @pytest.mark.parametrize("method", ["rk4", "dopri5", "dop853", "scipy_dop853"])
 def test_nan_in_a_general_integrator_names_time_and_sphere(method, monkeypatch):
     """A non-finite state from the other integrators: the message names time and sphere; the output before it stays."""
-    from granchain_ros.physics.integrators import GeneralIntegration
+    from granchain_ros.physics.methods.base import GeneralIntegration
 
     real = GeneralIntegration.finish_block
 

@@ -20,12 +20,12 @@ import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
 from ..physics.contact import ChainConstants, relative_velocities
-from ..physics.kernels import KernelEffects, holder_power, sampled_contact_terms
+from ..physics.model import EffectSet, holder_power, sampled_contact_terms
 
 
-def _effects(constants: ChainConstants) -> KernelEffects:
+def _effects(constants: ChainConstants) -> EffectSet:
     """The effects the constants carry (an effect with no constants, nontensile_damping, shows in the forces)."""
-    return KernelEffects(
+    return EffectSet(
         contact_damping=constants.damping != 0.0,
         precompression=bool(np.any(constants.static_overlap != 0.0)),
         nontensile_damping=constants.nontensile_damping,
@@ -41,7 +41,7 @@ def contact_terms(
     t_count, n = u.shape
     force, elastic = np.empty((t_count, n + 1)), np.empty((t_count, n + 1))
     stored, plastic = np.empty(t_count), np.empty(t_count)
-    sampled_contact_terms(*_effects(constants).contact, np.ascontiguousarray(u), np.ascontiguousarray(v),
+    sampled_contact_terms(_effects(constants).code, np.ascontiguousarray(u), np.ascontiguousarray(v),
                           np.ascontiguousarray(horn_u, dtype=float), np.ascontiguousarray(horn_v, dtype=float),
                           constants.arrays(), force, elastic, stored, plastic)  # fmt: skip
     return force, elastic, stored, plastic
@@ -83,7 +83,7 @@ def energy_balance(
     holder = None
     if effects.holder_friction:
         power = np.empty(len(t))
-        holder_power(effects.holder_friction, np.ascontiguousarray(v), constants.arrays(), power)
+        holder_power(effects.code, np.ascontiguousarray(v), constants.arrays(), power)
         holder = cumulative_trapezoid(power, t, initial=0.0)
     return EnergyBalance(
         energy=0.5 * constants.mass * (v**2).sum(axis=1) + stored,

@@ -29,10 +29,10 @@ from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
 from ..errors import SceneError
+from ..physics import Block, ChainStepper
 from ..physics.scene import Scene, load_scene, parse_override, scene_from_dict, yaml_load
 from ..physics.simulate import BLOCK_STEPS, feed_tip_block
 from ..physics.stability import check_step
-from ..physics.stepper import Block, ChainStepper
 from .common import CLOCK_TOPIC, ERROR, OK, WARN, GranchainNode, clock_qos, reader_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 from .horn import DRIVE_TOPIC, TIP_TOPIC, message_schedule

@@ -21,10 +21,10 @@ import numpy as np
 from granchain_msgs.msg import WaveformBlock
 
 from ..errors import SceneError
+from ..physics import Block, ChainStepper
 from ..physics.measured import MIN_SAMPLES_PER_PERIOD, DriveStream
 from ..physics.scene import Scene, scene_from_dict, yaml_load
 from ..physics.stability import check_step
-from ..physics.stepper import Block, ChainStepper
 from .common import ERROR, OK, GranchainNode, reader_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 from .parameters import Changes, ParameterSpec, check_table

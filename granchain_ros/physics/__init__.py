@@ -5,16 +5,21 @@ nodes, sweeps, benchmarks or the command line (tests/test_layers.py holds it to 
 """
 
 from .contact import ChainConstants, chain_constants
+from .methods import METHODS
+from .methods.base import Block
+from .methods.verlet import ChainStepper
+from .model import EffectSet
 from .scene import EFFECTS, Scene, builtin_scenes, load_scene, scene_from_dict
 from .simulate import SimulationResult, iter_blocks, simulate
 from .solver import Solver
-from .stepper import Block, ChainStepper
 
 __all__ = [
     "EFFECTS",
+    "METHODS",
     "Block",
     "ChainConstants",
     "ChainStepper",
+    "EffectSet",
     "Scene",
     "SimulationResult",
     "Solver",

@@ -24,8 +24,9 @@ from numba import njit, prange
 
 from .contact import PLASTIC_ROWS, KernelChain, chain_constants
 from .drive import SCHEDULE_COLUMNS, drive_at, drive_steps
-from .kernels import CHUNK_STEPS, KernelEffects, accelerations, contact_forces, kernel_effects, verlet_steps
 from .measured import sampled_at, sampled_steps
+from .methods.verlet import CHUNK_STEPS, verlet_steps
+from .model import EffectSet, accelerations, contact_forces
 from .scene import Scene
 from .solver import Solver
 
@@ -43,14 +44,8 @@ class BatchOutput:
 
 
 @cache
-def batch_kernel(
-    damping: bool,
-    precompression: bool,
-    nontensile_damping: bool = False,
-    plasticity: bool = False,
-    holder_friction: bool = False,
-) -> Callable:
-    """Compiled batch integrator for one effect set (flags in KERNEL_EFFECTS order).
+def batch_kernel(effects: int) -> Callable:
+    """Compiled batch integrator for the effect set `effects` (`EffectSet.code`, a constant of the closure).
 
     run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, sampled, rates, out_horn, out_first, out_last,
         finite, plastic, holder)
@@ -79,9 +74,8 @@ def batch_kernel(
             else:
                 hu, hv = drive_at(0.0, schedule)
             chain = KernelChain(ks, d0s, lam_s, inv_m_s, plastic_s, holder_s)
-            contact_forces(damping, precompression, nontensile_damping, plasticity, u, v, a, hu, hv, chain, 0.0, force,
-                           True)  # fmt: skip
-            accelerations(holder_friction, force, v, chain, a)
+            contact_forces(effects, u, v, a, hu, hv, chain, 0.0, force, True)
+            accelerations(effects, force, v, chain, a)
             out_horn[s, 0], out_first[s, 0], out_last[s, 0] = hv, v[0], v[n - 1]
             written = 1
             until_record = every[s]
@@ -95,9 +89,24 @@ def batch_kernel(
                 i = 0
                 while i < count:
                     m = min(until_record, count - i)
-                    verlet_steps(damping, precompression, nontensile_damping, plasticity, holder_friction, u, v, a,
-                                 force, horn_u, horn_v, i, i + m, ks, d0s, lam_s, inv_m_s, h, plastic_s,
-                                 holder_s)  # fmt: skip
+                    verlet_steps(
+                        effects,
+                        u,
+                        v,
+                        a,
+                        force,
+                        horn_u,
+                        horn_v,
+                        i,
+                        i + m,
+                        ks,
+                        d0s,
+                        lam_s,
+                        inv_m_s,
+                        h,
+                        plastic_s,
+                        holder_s,
+                    )
                     i += m
                     until_record -= m
                     if until_record == 0:
@@ -125,18 +134,18 @@ def simulate_batch(scenes: list[Scene], solvers: list[Solver] | None = None) -> 
     for scene, solver in zip(scenes, solvers, strict=True):
         if solver.method != "verlet":
             raise ValueError(f"{scene.name}: the batch kernel integrates with verlet, not {solver.method}")
-    groups: dict[KernelEffects, list[int]] = {}
+    groups: dict[EffectSet, list[int]] = {}
     for i, scene in enumerate(scenes):
-        groups.setdefault(kernel_effects(scene), []).append(i)
+        groups.setdefault(EffectSet.of(scene), []).append(i)
     results: list[BatchOutput | None] = [None] * len(scenes)
-    for flags, members in groups.items():
+    for effects, members in groups.items():
         batch = [(scenes[i], solvers[i]) for i in members]
-        for i, out in zip(members, _run_group(flags, batch), strict=True):
+        for i, out in zip(members, _run_group(effects, batch), strict=True):
             results[i] = out
     return results  # type: ignore[return-value]
 
 
-def _run_group(flags: KernelEffects, members: list[tuple[Scene, Solver]]) -> list[BatchOutput]:
+def _run_group(effects: EffectSet, members: list[tuple[Scene, Solver]]) -> list[BatchOutput]:
     scenes = [scene for scene, _ in members]
     grids = [scene.time_grid(solver) for scene, solver in members]
     count = len(scenes)
@@ -169,8 +178,9 @@ def _run_group(flags: KernelEffects, members: list[tuple[Scene, Solver]]) -> lis
     width = int(samples.max())
     out_horn, out_first, out_last = (np.zeros((count, width)) for _ in range(3))
     finite = np.zeros(count, dtype=np.bool_)
-    batch_kernel(*flags)(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, sampled, rates, out_horn, out_first,
-                         out_last, finite, plastic, holder)  # fmt: skip
+    run = batch_kernel(effects.code)
+    run(spheres, k, d0, lam, inv_m, dt, steps, every, schedules, sampled, rates, out_horn, out_first, out_last, finite,
+        plastic, holder)  # fmt: skip
     results = []
     for i, scene in enumerate(scenes):
         m = int(samples[i])

@@ -102,7 +102,7 @@ class KernelChain(NamedTuple):
     holder: np.ndarray  # 3: drag c [N s/m], Coulomb friction F_c [N], slip velocity v_r [m/s]
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def unloading_curve(stiffness, yield_overlap, yield_force, plastic_slope, max_overlap):  # noqa: ANN001, ANN201
     """(k_p [N/m^1.5], delta_p [m]) of Thornton's Hertzian unloading from the largest overlap delta* [m].
 

@@ -170,6 +170,14 @@ def tip_coefficients(horn: Horn) -> np.ndarray:
     return c
 
 
+def tip_at(t: float, c: np.ndarray) -> tuple[float, float]:
+    """Horn tip (displacement [m], velocity [m/s]) at time t [s] of one burst starting at t = 0 (`tip_coefficients`):
+    the compiled `drive_at` of a one-burst schedule that never ends (the one closed form, compiled once)."""
+    schedule = np.concatenate([[0.0, np.inf], np.asarray(c, dtype=float)])[None, :]
+    x, v = schedule_motion(schedule, np.array([t], dtype=float))
+    return float(x[0]), float(v[0])
+
+
 def as_schedule(drive: Horn | HornDrive | np.ndarray) -> np.ndarray:
     """The schedule (B x SCHEDULE_COLUMNS) of a drive: a Horn's or a HornDrive's `schedule()`, or one already made."""
     schedule = drive.schedule() if isinstance(drive, (Horn, HornDrive)) else np.asarray(drive, dtype=float)
@@ -217,7 +225,7 @@ _P4, _P5 = -1.65339022054652515390e-06, 4.13813679705723846039e-08
 _EXP_FLOOR = -708.0
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _sincos(x):  # noqa: ANN001, ANN202
     """(sin x, cos x): Cody-Waite reduction by pi/2 in three parts, fdlibm's kernels on [-pi/4, pi/4]."""
     fn = math.floor(x * _INV_PIO2 + 0.5)
@@ -246,7 +254,7 @@ def _sincos(x):  # noqa: ANN001, ANN202
     return s, c
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _exp(x):  # noqa: ANN001, ANN202
     """e^x for x <= 0 (fdlibm's reduction by ln 2 and its rational approximation); 0 below _EXP_FLOOR."""
     xc = max(x, _EXP_FLOOR)
@@ -264,13 +272,13 @@ def _exp(x):  # noqa: ANN001, ANN202
 # ----------------------------------------------------------------------------- the closed form
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _sine_burst(tau, amplitude, w):  # noqa: ANN001, ANN202
     """The bare burst at tau after its start (libm's sine, as ToneBurst computes it)."""
     return amplitude * math.sin(w * tau), amplitude * w * math.cos(w * tau)
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _free(tau, x0, v0, decay, wd):  # noqa: ANN001, ANN202
     """Damped free response at tau from the state (x0 [m], v0 [m/s]) at tau = 0."""
     envelope = _exp(-decay * tau)
@@ -281,7 +289,7 @@ def _free(tau, x0, v0, decay, wd):  # noqa: ANN001, ANN202
     return x, v
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _resonant_burst(tau, w, decay, wd, hr, hi):  # noqa: ANN001, ANN202
     """The resonator during the burst: the steady phasor h e^{i w tau} plus the transient that starts it at rest."""
     s, co = _sincos(w * tau)
@@ -289,7 +297,7 @@ def _resonant_burst(tau, w, decay, wd, hr, hi):  # noqa: ANN001, ANN202
     return (hr * s + hi * co) + x, w * (hr * co - hi * s) + v
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _response(tau, c, o):  # noqa: ANN001, ANN202
     """One burst at tau >= 0 after its start; its coefficients are c[o:o+10] (`tip_coefficients`)."""
     w, tb = c[o + 2], c[o + 3]
@@ -302,15 +310,7 @@ def _response(tau, c, o):  # noqa: ANN001, ANN202
     return _free(tau - tb, c[o + 8], c[o + 9], c[o + 4], c[o + 5])
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def tip_at(t, c):  # noqa: ANN001, ANN201
-    """Horn tip (displacement [m], velocity [m/s]) at time t of one burst starting at t = 0 (`tip_coefficients`)."""
-    if t < 0.0:
-        return 0.0, 0.0
-    return _response(t, c, 0)
-
-
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def drive_at(t, schedule):  # noqa: ANN001, ANN201
     """Tip (displacement [m], velocity [m/s]) at time t [s] of a schedule of bursts (`Horn.schedule`)."""
     x, v = 0.0, 0.0
@@ -329,7 +329,7 @@ def _motion(schedule, t, x, v):  # noqa: ANN001, ANN202
         x[i], v[i] = drive_at(t[i], schedule)
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _first_at_or_after(first, dt, start, level, lo, hi):  # noqa: ANN001, ANN202
     """The first j in [lo, hi) with (first + j) dt - start >= level (the times rise with j), else hi."""
     while lo < hi:
@@ -341,7 +341,7 @@ def _first_at_or_after(first, dt, start, level, lo, hi):  # noqa: ANN001, ANN202
     return lo
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def drive_steps(schedule, dt, first, count, x, v):  # noqa: ANN001, ANN201
     """x[j], v[j] = `drive_at`((first + j) dt) for j < count: the tip at integration steps first .. first+count-1.
 
@@ -368,7 +368,7 @@ def drive_steps(schedule, dt, first, count, x, v):  # noqa: ANN001, ANN201
             _add_ringdown(first, dt, start, mid, end, tb, x_end, v_end, decay, wd, x, v)
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def drive_times(schedule, times, x, v):  # noqa: ANN001, ANN201
     """x[s], v[s] = `drive_at`(times[s]) for every s: the same numbers, burst by burst in the same order.
 

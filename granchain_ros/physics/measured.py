@@ -52,7 +52,7 @@ def extend_tables(y, m, x, k0, lo, hi, h):  # noqa: ANN001, ANN201
             x[i] = x[i - 1] + h * (0.5 * (y[i - 1] + y[i]) + h * (m[i - 1] - m[i]) / 12.0)
 
 
-@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy")
 def sampled_at(tau, y, m, x, k0, h):  # noqa: ANN001, ANN201
     """Tip (displacement [m], velocity [m/s]) at tau = t / h samples; the tables hold samples k0 .. (a window)."""
     k = math.floor(tau)

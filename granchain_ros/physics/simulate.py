@@ -1,8 +1,8 @@
 """`simulate(scene, solver)`: the solve. One driver loop for every method in the registry.
 
-The driver advances the method's `Integration` a piece at a time (Verlet: one block of
-`BLOCK_STEPS` steps; the others: a number of output samples sized to take about a quarter of
-a second), so every method reports progress the same way, every method answers Ctrl-C within
+The driver advances the method's `Integration` (the registry, physics.methods, names its class) a piece
+at a time (Verlet: one block of `BLOCK_STEPS` steps; the others: a number of output samples sized to
+take about a quarter of a second), so every method reports progress the same way, every method answers Ctrl-C within
 a piece (keeping what was computed), and every method returns the same `SimulationResult`.
 Every method evaluates the drive's closed form inside its compiled kernel; the tip-motion
 blocks (`tip_motion_block`, `feed_tip_block`) remain for a chain fed samples: the horn node's
@@ -19,16 +19,13 @@ from typing import Callable, Iterator
 import numpy as np
 
 from ..errors import SceneError, SimulationError
-from .integrators import Dop853Integration, Dopri5Integration, Integration, RK4Integration, ScipyIntegration
-from .kernels import Samples
+from .methods import METHODS
+from .methods.base import Block, Integration
+from .methods.verlet import BLOCK_STEPS, ChainStepper, VerletIntegration
 from .scene import Scene
-from .solver import METHODS as METHOD_NAMES
-from .solver import Solver, TimeGrid
+from .solver import Solver
 from .stability import check_step, hertz_flags
-from .stepper import Block, ChainStepper
 
-#: Integration steps handed to the Verlet kernel at a time (bounded memory, progress, streaming).
-BLOCK_STEPS = 65536
 #: Wall time [s] the driver aims each piece of an adaptive or RK4 run at (Ctrl-C is acted on between pieces).
 PIECE_SECONDS = 0.25
 
@@ -119,117 +116,13 @@ def feed_tip_block(stepper: ChainStepper, first_step: int, u: np.ndarray, v: np.
     return Block.concatenate(pieces, stepper.scene.spheres) if pieces else None
 
 
-class VerletIntegration(Integration):
-    """Velocity Verlet through the chain stepper, the drive's closed form evaluated inside the kernel,
-    one block of `block_steps` steps at a time (the first block also holds the t = 0 sample).
-
-    With `whole_run` (what `simulate` uses) the output of the whole run is allocated once and the
-    kernel writes each block into it: the blocks are views and the result needs no copy. Without
-    it (`iter_blocks`, streaming), each block has its own arrays and memory does not grow.
-    """
-
-    def __init__(
-        self,
-        scene: Scene,
-        solver: Solver,
-        grid: TimeGrid,
-        block_steps: int = BLOCK_STEPS,
-        stepper: ChainStepper | None = None,
-        whole_run: bool = False,
-    ) -> None:
-        super().__init__(scene, solver, grid)
-        self.stepper = stepper or ChainStepper(scene, solver=solver)
-        self.block_steps = block_steps
-        self.schedule = scene.drive_schedule()
-        self.sampled = scene.sampled_drive  # a measured drive: the tip from its samples (`physics.measured`)
-        if self.sampled is not None:
-            self.sampled.check(scene.drive.frequency, scene.duration, grid.dt)
-        self.out: Samples | None = None
-        if whole_run and not self.stepper.started and self.sampled is None:
-            n, samples = scene.spheres, grid.samples
-            self.out = Samples(np.empty((samples, n)), np.empty((samples, n)), np.empty((samples, n + 1)),
-                               np.empty(samples), np.empty(samples))  # fmt: skip
-            self.t = (np.arange(samples) * grid.every) * grid.dt  # as the stepper writes it
-
-    @property
-    def finished(self) -> bool:
-        return self.stepper.started and self.stepper.step >= self.grid.steps
-
-    @property
-    def fraction(self) -> float:
-        return min(1.0, self.stepper.step / self.grid.steps)
-
-    def advance(self, samples: int = 0) -> Block:
-        """The next block's output (however many samples that is)."""
-        stepper = self.stepper
-        steps = max(0, min(self.block_steps, self.grid.steps - stepper.step))
-        if self.sampled is not None:
-            block = self._advance_sampled(steps)
-        elif self.out is None:
-            block = stepper.advance_drive(self.schedule, steps)
-        else:
-            block = self._advance_into(steps)
-        self.steps = stepper.step
-        self.samples_done += len(block)
-        return block
-
-    def _advance_sampled(self, steps: int) -> Block:
-        """`advance` with the tip of the measured drive at the steps (evaluated in numba), fed as arrays."""
-        stepper, pieces = self.stepper, []
-        if not stepper.started:
-            u0, v0 = self.sampled.tip_steps(self.grid.dt, 0, 1)
-            pieces.append(stepper.start(u0[0], v0[0]))
-        if steps:
-            pieces.append(stepper.advance(*self.sampled.tip_steps(self.grid.dt, stepper.step + 1, steps)))
-        return pieces[0] if len(pieces) == 1 else Block.concatenate(pieces, self.scene.spheres)
-
-    def _advance_into(self, steps: int) -> Block:
-        """`advance` writing into the whole run's arrays (after a failure, `output` concatenates the blocks)."""
-        stepper, out = self.stepper, self.out
-        first = row = self.samples_done
-        if not stepper.started:
-            start = stepper.advance_drive(self.schedule, 0)
-            for dest, value in zip(out, (start.u, start.v, start.force, start.horn_u, start.horn_v), strict=True):
-                dest[0] = value[0]
-            row += 1
-        count = stepper.output_samples(steps)
-        try:
-            stepper.advance_drive(self.schedule, steps, Samples(*(a[row : row + count] for a in out)))
-        except SimulationError:
-            self.out = None  # the blocks returned so far are views, the partial block has its own arrays
-            raise
-        return self._view(first, row + count)
-
-    def _view(self, start: int, stop: int) -> Block:
-        out = self.out
-        return Block(self.t[start:stop], out.u[start:stop], out.v[start:stop], out.force[start:stop],
-                     out.horn_u[start:stop], out.horn_v[start:stop], start * self.grid.every)  # fmt: skip
-
-    def output(self, blocks: list[Block]) -> Block:
-        if self.out is None:
-            return Block.concatenate(blocks, self.scene.spheres)
-        return self._view(0, self.samples_done)
-
-
-#: The methods `simulate` runs: solver.method -> its Integration. (Names and settings: physics.solver.)
-METHODS: dict[str, type[Integration]] = {
-    "verlet": VerletIntegration,
-    "rk4": RK4Integration,
-    "dopri5": Dopri5Integration,
-    "dop853": Dop853Integration,
-    "scipy_dop853": ScipyIntegration,
-    "scipy_lsoda": ScipyIntegration,
-    "scipy_radau": ScipyIntegration,
-}
-assert tuple(METHODS) == METHOD_NAMES, "the registry and physics.solver.METHODS list the same methods"
-
-
 def iter_blocks(
     scene: Scene, block_steps: int = BLOCK_STEPS, stepper: ChainStepper | None = None, solver: Solver | None = None
 ) -> Iterator[Block]:
     """Yield the Verlet run's decimated output block by block; the first block starts with the t = 0 sample."""
     solver = solver or (stepper.scene.default_solver if stepper is not None else scene.default_solver)
-    run = VerletIntegration(scene, solver, scene.time_grid(solver), block_steps, stepper)
+    run = VerletIntegration(scene, solver, scene.time_grid(solver), block_steps=block_steps, stepper=stepper,
+                            whole_run=False)  # fmt: skip
     while not run.finished:
         block = run.advance()
         if len(block):
@@ -260,11 +153,7 @@ def simulate(
         raise SceneError("solver.method", solver.method, "a measured drive (horn.drive.measured) is integrated with "
                          "verlet, which takes the tip at its steps; use solver {method: verlet}")  # fmt: skip
     warnings = check_step(scene, solver)
-    run = (
-        VerletIntegration(scene, solver, grid, whole_run=True)
-        if solver.method == "verlet"
-        else METHODS[solver.method](scene, solver, grid)
-    )
+    run = METHODS[solver.method].integration(scene, solver, grid)
     blocks: list[Block] = []
     interrupted, error = False, None
     piece = 1024  # output samples per piece of a non-Verlet run, resized to about PIECE_SECONDS

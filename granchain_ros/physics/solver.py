@@ -15,11 +15,9 @@ from typing import Any, Mapping
 
 from ..errors import SceneError
 from ..validation import number
+from .methods import ADAPTIVE_METHODS, FIXED_STEP_METHODS
+from .methods import METHOD_NAMES as METHODS  # the registry's names; "auto" with an accuracy target picks one
 
-#: Methods a solver can name (see docs/accuracy.md); "auto" with an accuracy target picks one of these.
-FIXED_STEP_METHODS: tuple[str, ...] = ("verlet", "rk4")
-ADAPTIVE_METHODS: tuple[str, ...] = ("dopri5", "dop853", "scipy_dop853", "scipy_lsoda", "scipy_radau")
-METHODS: tuple[str, ...] = FIXED_STEP_METHODS + ADAPTIVE_METHODS
 #: The step a scene file gets when its solver section names none [s].
 DEFAULT_DT = 1.0e-9
 DEFAULT_RTOL = 1.0e-6
