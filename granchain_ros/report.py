@@ -33,8 +33,8 @@ from .analysis.periodicity import (
     multiple_of,
 )
 from .analysis.spectrum import amplitude_spectrum, spectral_lines
-from .errors import SceneError
-from .outputs import write_atomic
+from .base.errors import SceneError
+from .base.outputs import write_atomic
 from .physics import EFFECTS, Scene, load_scene
 from .physics.materials import MATERIALS
 from .sweep import Sweep, parse_sweep, run_sweep
@@ -576,7 +576,7 @@ def paper_drive(
 ) -> PaperDriveStudy:
     """Run paper-3/6/10 of each effect set at the tip amplitude where sphere 1 peaks at the paper's implied v_m."""
     from .analysis.periodicity import sustained_order
-    from .errors import SimulationError
+    from .base.errors import SimulationError
     from .physics.batch import simulate_batch
     from .physics.simulate import simulate
     from .sweep import _metrics

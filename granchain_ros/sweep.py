@@ -35,12 +35,12 @@ from typing import Any
 
 import numpy as np
 
-from .errors import FileError, OptionError, SceneError, SweepError, shown
-from .limits import ROWS_VARIABLE, check_memory, max_sweep_rows, size
-from .outputs import Interrupts, atomic_path, check_output, hold_output
+from .base.errors import FileError, OptionError, SceneError, SweepError, shown
+from .base.limits import ROWS_VARIABLE, check_memory, max_sweep_rows, size
+from .base.outputs import Interrupts, atomic_path, check_output, hold_output
+from .base.validation import read_yaml_file
 from .physics.scene import Scene, scene_from_dict, scene_source, set_dotted
 from .physics.solver import Solver
-from .validation import read_yaml_file
 
 #: Columns every row has, besides the swept keys.
 METRICS = (
@@ -218,7 +218,7 @@ def run_rows(
     """
     import numba
 
-    from .errors import SimulationError
+    from .base.errors import SimulationError
     from .physics.batch import simulate_batch
     from .physics.simulate import simulate
     from .physics.stability import check_step
@@ -384,7 +384,7 @@ def check_scheduler(address: str | None) -> None:
 
 def _row_bytes(scene: Scene, solver: Solver | None) -> int:
     """Memory [bytes] one row takes while it runs: the batch kernel keeps 3 channels; simulate the whole state."""
-    from .limits import simulation_bytes
+    from .base.limits import simulation_bytes
 
     samples = int(scene.duration / scene.output_interval * (1 + 1e-12)) + 1
     if (solver or scene.default_solver).method == "verlet":

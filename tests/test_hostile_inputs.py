@@ -623,7 +623,7 @@ def test_two_private_ingests_recording_at_once_do_not_mix(tmp_path):
 def test_a_full_disk_is_one_line_naming_the_file_and_keeps_the_old_one(tmp_path, monkeypatch, capsys):
     import errno
 
-    import granchain_ros.outputs as outputs
+    import granchain_ros.base.outputs as outputs
     from granchain_ros.cli import main
 
     out = tmp_path / "v.npz"

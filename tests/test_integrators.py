@@ -180,7 +180,7 @@ def test_a_run_cut_into_many_pieces_equals_one_piece(method, setting, monkeypatc
 
 
 def test_simulate_refuses_an_unresolved_auto():
-    from granchain_ros.errors import SceneError
+    from granchain_ros.base.errors import SceneError
 
     scene = load_scene("paper-3", {"solver": {"accuracy": 1e-3}})
     with pytest.raises(SceneError, match="solver.method = 'auto'"):

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 import yaml
 
-from granchain_ros.errors import LaunchFileError, OptionError
+from granchain_ros.base.errors import LaunchFileError, OptionError
 from granchain_ros.launch_files import (
     FORMAT_KEYS,
     SUPPORTED_KEYS,

@@ -18,7 +18,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "granchain_ros"
 #: one place the order is written.
 LAYERS: list[tuple[str, ...]] = [
     # the base: no physics
-    ("granchain_ros", "errors", "validation", "env", "text_files", "yaml_input", "outputs", "limits"),
+    ("granchain_ros", "base"),  # errors, validation, env, text files, YAML input, outputs, limits
     ("physics",),  # the ground floor: scenes, solvers, kernels, simulate
     ("analysis", "instruments", "io"),  # spectra and accuracy; instrument models and drivers; files
     ("viz", "sweep", "stress"),  # views and figures; sweeps on Dask; the stress cases

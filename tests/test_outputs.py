@@ -11,8 +11,8 @@ import time
 import numpy as np
 import pytest
 
-from granchain_ros.errors import FileError, SweepError
-from granchain_ros.outputs import (
+from granchain_ros.base.errors import FileError, SweepError
+from granchain_ros.base.outputs import (
     atomic_output,
     atomic_path,
     check_output,
@@ -157,7 +157,7 @@ def test_an_unwritable_folder_is_found_by_writing_a_probe(tmp_path, monkeypatch)
 
 HOLDER = """
     import sys, time
-    from granchain_ros.outputs import hold_output
+    from granchain_ros.base.outputs import hold_output
     with hold_output(sys.argv[1]):
         print("ready", flush=True)
         time.sleep(60)
@@ -190,7 +190,7 @@ def test_a_second_writer_refuses_and_the_lock_dies_with_its_process(tmp_path):
 
 OVERWRITER = """
     import sys, time
-    from granchain_ros.outputs import atomic_output
+    from granchain_ros.base.outputs import atomic_output
     with atomic_output(sys.argv[1]) as f:
         f.write(b"new " * 1_000_000)
         f.flush()
@@ -214,7 +214,7 @@ def test_sigkill_during_an_overwrite_leaves_the_old_file_intact(tmp_path):
 
 FORKER = """
     import os, sys, time
-    from granchain_ros.outputs import hold_output
+    from granchain_ros.base.outputs import hold_output
     with hold_output(sys.argv[1]):
         child = os.fork()
         if child == 0:

@@ -9,8 +9,8 @@ import pytest
 import yaml
 
 from granchain_ros.analysis.periodicity import impulse_order, locked_order, spectral_order
+from granchain_ros.base.errors import SweepError
 from granchain_ros.cli import main
-from granchain_ros.errors import SweepError
 from granchain_ros.physics import load_scene, simulate
 from granchain_ros.physics.batch import simulate_batch
 from granchain_ros.sweep import _metrics, parse_sweep, read_results, row_id, run_rows, run_sweep

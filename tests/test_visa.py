@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import yaml
 
-from granchain_ros.errors import LabError
+from granchain_ros.base.errors import LabError
 from granchain_ros.instruments.lab import load_lab, parse_lab
 from granchain_ros.instruments.rig import open_digitizer, open_generator, query_identities
 from granchain_ros.instruments.visa import InstrumentError

@@ -6,12 +6,12 @@ import tracemalloc
 
 import pytest
 
-from granchain_ros.errors import InputError, LabError, SceneError, SweepError
+from granchain_ros.base.errors import InputError, LabError, SceneError, SweepError
+from granchain_ros.base.yaml_input import dump_yaml, load_yaml, read_yaml
 from granchain_ros.instruments.lab import load_lab
 from granchain_ros.physics import load_scene
 from granchain_ros.physics.scene import parse_override, scene_source
 from granchain_ros.sweep import load_sweep
-from granchain_ros.yaml_input import dump_yaml, load_yaml, read_yaml
 
 SCENE = """\
 name: tiny

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import SceneError, SimulationError
+from ..base.errors import SceneError, SimulationError
 from ..physics.contact import chain_constants
 from ..physics.scene import Scene
 from ..physics.simulate import SimulationResult, simulate

@@ -40,7 +40,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import OptionError
+from ..base.errors import OptionError
 from ..physics.batch import BatchOutput, simulate_batch
 from ..physics.measured import SampledDrive
 from ..physics.scene import Scene, scene_from_dict

@@ -40,7 +40,7 @@ def build_parser() -> OneLineParser:
 def parse_arguments(argv: Sequence[str] | None = None) -> object:
     """The parsed command line; what follows a `--` are ROS arguments (`--ros-args ...`) for the commands that
     start nodes (`args.ros_args`), refused with one line by the others."""
-    from ..errors import OptionError
+    from ..base.errors import OptionError
 
     argv = list(sys.argv[1:] if argv is None else argv)
     ros_args: list[str] = []
@@ -75,10 +75,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(argv: Sequence[str] | None) -> int:
-    from ..env import set_environment_defaults
-    from ..errors import InputError, SimulationError
+    from ..base.env import set_environment_defaults
+    from ..base.errors import InputError, SimulationError
+    from ..base.outputs import Interrupts
     from ..instruments.visa import InstrumentError
-    from ..outputs import Interrupts
 
     set_environment_defaults()
     try:

@@ -93,7 +93,7 @@ def _run(
             lines.append(line)
 
         if args.markdown and not str(args.markdown).endswith(".md"):
-            from ..errors import OptionError
+            from ..base.errors import OptionError
 
             raise OptionError("--markdown", args.markdown, "must be a Markdown file ending in .md")
         with held_outputs([("--markdown", args.markdown)], folders=[("--out", getattr(args, "out", None))]):

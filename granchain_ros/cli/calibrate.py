@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ..errors import FileError, OptionError
+from ..base.errors import FileError, OptionError
 from ..io.records import INSTRUMENTS_METADATA
 from .common import add_dask_arguments, held_outputs, overrides, positive_float
 
@@ -140,7 +140,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         print(f"warning: {warning}", file=sys.stderr)
     if args.out:
         text = calibrated_yaml(result, base, record, args, drive, most / rate)
-        from ..outputs import write_atomic
+        from ..base.outputs import write_atomic
 
         write_atomic(args.out, text)
         print(f"wrote {args.out} (granchain simulate {args.out} reproduces the twin's output)")
@@ -191,8 +191,8 @@ def calibrated_yaml(result: Calibration, base: Scene, record: Record, args: argp
 
     from .. import __version__
     from ..analysis.calibration import calibration_scene, steps_per_sample
+    from ..base.yaml_input import dump_yaml
     from ..io.records import record_digest
-    from ..yaml_input import dump_yaml
 
     scene = result.scene
     rate = result.rate

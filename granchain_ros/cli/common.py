@@ -11,7 +11,7 @@ from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple, NoReturn
 
-from ..errors import OptionError
+from ..base.errors import OptionError
 
 if TYPE_CHECKING:
     import numpy as np
@@ -82,7 +82,7 @@ def held_outputs(
     `outputs.check_output` refuses, an output folder `outputs.check_folder` refuses, one path
     given for two outputs, a second granchain process writing the same output.
     """
-    from ..outputs import check_folder, check_output, hold_folder, hold_output
+    from ..base.outputs import check_folder, check_output, hold_folder, hold_output
 
     claimed: dict[str, str] = {}
     given = [(flag, path, False) for flag, path in files if path] + [(f, p, True) for f, p in folders if p]
@@ -114,7 +114,7 @@ def check_image(flag: str, path: str) -> None:
 
 def check_simulation_memory(scene: Scene, solver: object | None = None) -> None:
     """Refuse (before it starts) a simulation whose output would not fit the memory budget (`limits`)."""
-    from ..limits import check_memory, simulation_bytes
+    from ..base.limits import check_memory, simulation_bytes
 
     solver = solver or scene.default_solver
     if getattr(solver, "method", "auto") == "auto":  # the output grid does not depend on the method chosen
@@ -130,7 +130,7 @@ def check_simulation_memory(scene: Scene, solver: object | None = None) -> None:
 def check_run_memory(scene: Scene) -> None:
     """Refuse (before the graph starts) a `granchain run` whose vibrometer channels would not fit the memory budget:
     the run keeps both channels, and the spectrum node one, for the whole run (the chain's state is streamed)."""
-    from ..limits import check_memory
+    from ..base.limits import check_memory
     from ..nodes.graph import vibrometer_samples
 
     samples, rate = vibrometer_samples(scene)

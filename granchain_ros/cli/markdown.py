@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 from .. import __version__
-from ..outputs import write_atomic
+from ..base.outputs import write_atomic
 
 
 def machine() -> str:

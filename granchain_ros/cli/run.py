@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import OptionError, SceneError
+from ..base.errors import OptionError, SceneError
 from .common import (
     EXIT_INTERRUPTED,
     ProgressBar,
@@ -26,7 +26,7 @@ from .common import (
 )
 
 if TYPE_CHECKING:
-    from ..outputs import Interrupts
+    from ..base.outputs import Interrupts
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -69,7 +69,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..outputs import Interrupts
+    from ..base.outputs import Interrupts
 
     if args.rerun:
         from ..viz.rerun_views import check_rrd
@@ -86,7 +86,7 @@ def _rerun_file(args: argparse.Namespace) -> Iterator[None]:
     if not args.rerun or args.dry_run:
         yield
         return
-    from ..outputs import atomic_path
+    from ..base.outputs import atomic_path
 
     given = args.rerun
     with atomic_path(given) as temporary:

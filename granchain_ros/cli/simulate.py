@@ -27,8 +27,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from ..analysis.summary import summarize
+    from ..base.outputs import Interrupts
     from ..io.records import with_measured_drive
-    from ..outputs import Interrupts
     from ..physics import load_scene, simulate
 
     scene = with_measured_drive(load_scene(args.scene, overrides(args.set)))

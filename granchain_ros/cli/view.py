@@ -18,9 +18,9 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     import sys
 
+    from ..base.outputs import atomic_path
     from ..io.mcap_session import Skipped
     from ..nodes.visualiser import view_session
-    from ..outputs import atomic_path
 
     skipped = Skipped()
     with held_outputs([("--out", args.out)]), atomic_path(args.out) as temporary:

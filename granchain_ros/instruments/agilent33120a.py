@@ -9,7 +9,7 @@ names the command that caused it.
 
 from __future__ import annotations
 
-from ..errors import LabError
+from ..base.errors import LabError
 from ..physics.drive import ToneBurst
 from .lab import GeneratorConfig, check_burst, drive_amplitude
 from .visa import InstrumentError, VisaLink

@@ -15,8 +15,8 @@ from typing import Any, Mapping
 
 import yaml
 
-from .. import validation
-from ..errors import LabError
+from ..base import validation
+from ..base.errors import LabError
 from .visa import check_library
 
 number = partial(validation.number, error=LabError)

@@ -28,7 +28,7 @@ def check_library(library: str) -> None:
     """
     from pathlib import Path
 
-    from ..errors import LabError
+    from ..base.errors import LabError
 
     if library in ("", "@py", "@ivi", "@sim"):
         return

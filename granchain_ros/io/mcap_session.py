@@ -67,8 +67,8 @@ from mcap.stream_reader import CRCValidationError
 from mcap.writer import CompressionType, Writer
 
 from .. import __version__
-from ..errors import FileError
-from ..outputs import atomic_output, check_output, hold_output, write_atomic, write_errors
+from ..base.errors import FileError
+from ..base.outputs import atomic_output, check_output, hold_output, write_atomic, write_errors
 from . import COMPRESSIONS
 
 #: Chunk size [bytes] (before compression): small, so a killed recording loses little.

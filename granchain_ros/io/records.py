@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import FileError
+from ..base.errors import FileError
 from ..physics.measured import SampledDrive
 from ..physics.scene import Scene
 from .mcap_session import inspect_session, iter_session_messages, session_files

@@ -28,8 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import FileError
-from ..text_files import decode_text, read_bytes
+from ..base.errors import FileError
+from ..base.text_files import decode_text, read_bytes
 
 FORMATS = (".csv", ".txt", ".uff", ".unv", ".wav", ".npz", ".mat")
 

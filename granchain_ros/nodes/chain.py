@@ -28,7 +28,7 @@ from granchain_msgs.msg import ChainState, DriveSchedule, TipMotion
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
-from ..errors import SceneError
+from ..base.errors import SceneError
 from ..physics.scene import Scene, load_scene, parse_override, scene_from_dict, yaml_load
 from ..physics.simulate import BLOCK_STEPS, feed_tip_block
 from ..physics.stability import check_step

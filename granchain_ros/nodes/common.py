@@ -28,7 +28,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from ..errors import InputError, ParameterError
+from ..base.errors import InputError, ParameterError
 from ..instruments.visa import InstrumentError
 from .parameters import Changes, ParameterSpec, Table
 
@@ -408,7 +408,7 @@ def init_ros(args: list[str] | None = None) -> None:
 
     from rclpy._rclpy_pybind11 import RCLError
 
-    from ..errors import FileError, OptionError
+    from ..base.errors import FileError, OptionError
 
     given = sys.argv if args is None else args
     for flag, value in zip(given, given[1:], strict=False):
@@ -445,7 +445,7 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
     """Run one node until Ctrl-C or shutdown; bad parameters exit 2 with the reason, no traceback."""
     import sys
 
-    from ..env import set_environment_defaults
+    from ..base.env import set_environment_defaults
 
     set_environment_defaults()  # DDS on loopback unless the user says otherwise
     try:

@@ -187,7 +187,7 @@ class RunResult:
 
     def save_npz(self, path: str) -> None:
         """Write t, input, output [SI units] and the scene YAML, atomically (exactly `path`, see `outputs`)."""
-        from ..outputs import atomic_output
+        from ..base.outputs import atomic_output
 
         with atomic_output(path) as f:
             np.savez(f, t=self.t, input=self.input, output=self.output, scene=np.array(self.scene.to_yaml()))
@@ -223,7 +223,7 @@ def rig_arguments(namespace: str = "/", ros_arguments: Sequence[str] = ()) -> li
     from rclpy.exceptions import InvalidNamespaceException
     from rclpy.validate_namespace import validate_namespace
 
-    from ..errors import OptionError
+    from ..base.errors import OptionError
 
     try:
         validate_namespace(namespace)
@@ -275,8 +275,8 @@ def _ros_session(discoverable: bool, log_level: str, arguments: Sequence[str] = 
     asynchronously inside rclpy's C++ (taking a message) would surface as a RuntimeError.
     A ROS argument that rcl cannot parse is an `OptionError`.
     """
-    from ..env import set_environment_defaults
-    from ..errors import OptionError
+    from ..base.env import set_environment_defaults
+    from ..base.errors import OptionError
 
     set_environment_defaults()
     context = Context()
@@ -436,7 +436,7 @@ def run_graph(
                                                 **node, parameter_overrides=replay_params))  # fmt: skip
                 samples = replay.channel_samples()
                 if not samples:
-                    from ..errors import FileError
+                    from ..base.errors import FileError
 
                     raise FileError(f"{source[1]}: holds no vibrometer channel to replay (vibrometer/input/velocity, "
                                     "vibrometer/output/velocity)")  # fmt: skip

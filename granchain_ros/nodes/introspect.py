@@ -30,7 +30,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import GraphError, OptionError
+from ..base.errors import GraphError, OptionError
 
 #: Seconds to wait for discovery: `list` listens this long, the others give up after it. On a loaded
 #: machine the nodes of a five-process rig were all discovered only after 2.8 s.
@@ -72,7 +72,7 @@ class GraphSession:
 @contextmanager
 def graph_session() -> Iterator[GraphSession]:
     """A context and a helper node (no parameter services, no /rosout) torn down however the block ends."""
-    from ..env import set_environment_defaults
+    from ..base.env import set_environment_defaults
 
     set_environment_defaults()
     import rclpy

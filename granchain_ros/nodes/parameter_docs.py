@@ -12,7 +12,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from ..outputs import write_atomic
+from ..base.outputs import write_atomic
 from . import chain, function_generator, horn, recorder, sources, spectrum, twin, vibrometer, visualiser
 from .parameters import Table, markdown_table
 

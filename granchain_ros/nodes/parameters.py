@@ -25,8 +25,8 @@ from typing import Any
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.parameter import Parameter
 
-from ..errors import ParameterError
-from ..validation import number, whole_number
+from ..base.errors import ParameterError
+from ..base.validation import number, whole_number
 
 #: A node's own check: (value, the node's other parameter values by name) -> the accepted value.
 Check = Callable[[Any, Mapping[str, Any]], Any]

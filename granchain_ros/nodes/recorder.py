@@ -27,7 +27,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 
-from ..errors import InputError, ParameterError
+from ..base.errors import InputError, ParameterError
 from ..io.mcap_session import COMPRESSIONS, SessionWriter, qos_dict
 from .chain import DECIMATED_STATE_TOPIC, STATE_TOPIC
 from .common import (

@@ -26,7 +26,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
-from ..errors import ParameterError, SceneError
+from ..base.errors import ParameterError, SceneError
 from ..io.mcap_session import Skipped, inspect_session, iter_session_messages
 from ..io.vibrometer_files import read_export
 from .common import CLOCK_TOPIC, OK, WARN, GranchainNode, clock_qos, spin_node, stream_qos

@@ -14,7 +14,7 @@ import numpy as np
 from granchain_msgs.msg import Spectrum, WaveformBlock
 
 from ..analysis.spectrum import amplitude_spectrum, impulse_period, locking_order, spectral_lines
-from ..errors import ParameterError
+from ..base.errors import ParameterError
 from .common import ERROR, OK, GranchainNode, reader_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 from .parameters import Changes, Check, ParameterSpec, check_table

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from granchain_msgs.msg import WaveformBlock
 
-from ..errors import SceneError
+from ..base.errors import SceneError
 from ..physics.measured import MIN_SAMPLES_PER_PERIOD, DriveStream
 from ..physics.scene import Scene, scene_from_dict, yaml_load
 from ..physics.stability import check_step

@@ -27,7 +27,7 @@ from rclpy.clock import Clock as RosClock
 from rclpy.clock import ClockType
 from rosgraph_msgs.msg import Clock
 
-from ..errors import ParameterError
+from ..base.errors import ParameterError
 from ..instruments.digitizer import Digitizer
 from ..instruments.lab import DigitizerConfig
 from ..instruments.vibrometer import VibrometerChannel

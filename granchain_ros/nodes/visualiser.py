@@ -18,7 +18,7 @@ from typing import Any
 
 from granchain_msgs.msg import ChainState, Spectrum, WaveformBlock
 
-from ..errors import ParameterError, SceneError
+from ..base.errors import ParameterError, SceneError
 from ..viz.rerun_views import DEFAULT_EXAGGERATION, RunViews, open_recording
 from .chain import DECIMATED_STATE_TOPIC, STATE_TOPIC
 from .common import OK, WARN, GranchainNode, reader_qos, spin_node
@@ -197,7 +197,7 @@ def view_session(path: str, out: str, exaggeration: float = DEFAULT_EXAGGERATION
 
     `skipped` (an `io.mcap_session.Skipped`) counts the messages left out because they do not decode.
     """
-    from ..errors import FileError
+    from ..base.errors import FileError
     from ..io.mcap_session import Skipped
 
     skipped = skipped if skipped is not None else Skipped()

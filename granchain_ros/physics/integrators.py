@@ -44,7 +44,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from ..errors import SimulationError
+from ..base.errors import SimulationError
 from .contact import MAX_OVERLAP, RESIDUAL_OVERLAP, YIELD_OVERLAP, chain_constants
 from .drive import drive_at, drive_steps, drive_times
 from .kernels import KernelEffects, kernel_effects, record_plastic_history, sampled_contact_terms

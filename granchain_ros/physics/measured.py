@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
-from ..errors import FileError
+from ..base.errors import FileError
 
 #: Samples per drive period below which a record is refused (the cubic's error grows as (2 pi / samples)^3).
 MIN_SAMPLES_PER_PERIOD = 20

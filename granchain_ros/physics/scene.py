@@ -20,11 +20,11 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..errors import InputError, SceneError, shown
-from ..text_files import read_text
-from ..validation import number as _number
-from ..validation import whole_number as _integer
-from ..yaml_input import MAX_BYTES, dump_yaml, load_yaml
+from ..base.errors import InputError, SceneError, shown
+from ..base.text_files import read_text
+from ..base.validation import number as _number
+from ..base.validation import whole_number as _integer
+from ..base.yaml_input import MAX_BYTES, dump_yaml, load_yaml
 from .drive import Horn, ToneBurst
 from .materials import MATERIALS, Material
 from .measured import MeasuredDrive, SampledDrive

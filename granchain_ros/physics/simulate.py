@@ -18,7 +18,7 @@ from typing import Callable, Iterator
 
 import numpy as np
 
-from ..errors import SceneError, SimulationError
+from ..base.errors import SceneError, SimulationError
 from .integrators import Dop853Integration, Dopri5Integration, Integration, RK4Integration, ScipyIntegration
 from .kernels import Samples
 from .scene import Scene
@@ -63,7 +63,7 @@ class SimulationResult:
         processes may fill with the same content): `path` is complete or untouched, and is exactly the name
         given (no ".npz" is added).
         """
-        from ..outputs import atomic_output
+        from ..base.outputs import atomic_output
 
         with atomic_output(path, lock=lock) as f:
             np.savez(

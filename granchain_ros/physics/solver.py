@@ -13,8 +13,8 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from ..errors import SceneError
-from ..validation import number
+from ..base.errors import SceneError
+from ..base.validation import number
 
 #: Methods a solver can name (see docs/accuracy.md); "auto" with an accuracy target picks one of these.
 FIXED_STEP_METHODS: tuple[str, ...] = ("verlet", "rk4")

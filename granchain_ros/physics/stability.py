@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ..errors import SceneError
+from ..base.errors import SceneError
 from .contact import chain_constants, flat_contact_modulus
 from .materials import YIELD_ONSET
 from .scene import Scene

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import SceneError, SimulationError
+from ..base.errors import SceneError, SimulationError
 from .contact import MAX_OVERLAP, ChainConstants, chain_constants
 from .drive import Horn, HornDrive, as_schedule, schedule_motion
 from .kernels import (

@@ -102,8 +102,8 @@ def image_formats() -> list[str]:
 
 
 def save_figure(fig: Any, path: str | Path, dpi: int = 110) -> Path:
-    """Write `fig` to `path` atomically (`granchain_ros.outputs.atomic_path`), in the format its ending names."""
-    from ..outputs import atomic_path
+    """Write `fig` to `path` atomically (`granchain_ros.base.outputs.atomic_path`), in the format its ending names."""
+    from ..base.outputs import atomic_path
 
     path = Path(path)
     with atomic_path(path) as temporary:

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import SceneError
+from ..base.errors import SceneError
 
 #: Rerun's application id for granchain recordings.
 APPLICATION_ID = "granchain"

@@ -1,6 +1,6 @@
 """Outputs written safely: checked before work starts, by one writer at a time, atomically, one line on failure.
 
-Base layer: imports only `granchain_ros.errors`. Each refusal is one `FileError` line (or the
+Base layer: imports only `granchain_ros.base.errors`. Each refusal is one `FileError` line (or the
 kind the caller names) that names the file, what is wrong and what to do.
 
 For an output written in one go (npz, parquet, rrd, png, yaml, csv)::

@@ -1,6 +1,6 @@
 """Text input files read strictly: UTF-8 (a byte-order mark is skipped), binary and undecodable bytes refused.
 
-Base layer: imports only `granchain_ros.errors`. Every refusal is one line naming the file, the
+Base layer: imports only `granchain_ros.base.errors`. Every refusal is one line naming the file, the
 byte offset (and line) of the first bad byte and what is allowed; the error kind is the caller's
 (a scene file raises `SceneError`, a vibrometer export `FileError`, ...).
 """

@@ -1,6 +1,6 @@
 """YAML input read strictly: what a scene, lab or sweep file says is what the program gets, or one clear line.
 
-Base layer: imports only `granchain_ros.errors` and `granchain_ros.text_files`. The caller picks
+Base layer: imports only `granchain_ros.base.errors` and `granchain_ros.base.text_files`. The caller picks
 the error kind (a scene file raises `SceneError`, lab.yaml `LabError`, a sweep file `SweepError`);
 every message names the file (or `--set`), the key and line where it can, what is wrong and what
 is allowed, on one line.

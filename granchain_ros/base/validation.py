@@ -56,7 +56,7 @@ def whole_number(value: Any, key: str, low: int, high: int, error: type[InputErr
 
 
 def read_yaml_file(path: str | Path, key: str, error: type[InputError] = SceneError) -> Any:
-    """Parse a YAML file strictly (`granchain_ros.yaml_input`): one `error` line naming the file and the problem.
+    """Parse a YAML file strictly (`granchain_ros.base.yaml_input`): one `error` line naming the file and the problem.
 
     A missing file names `key` too (the option or key that gave the path).
     """

@@ -1,6 +1,6 @@
 """Resource limits checked before work starts: a memory budget for outputs held in memory, a row limit for sweeps.
 
-Base layer: imports only `granchain_ros.errors`. docs/robustness.md states the defaults.
+Base layer: imports only `granchain_ros.base.errors`. docs/robustness.md states the defaults.
 
 - The memory budget is a share of this machine's physical memory (read with ``os.sysconf``),
   50% by default; ``GRANCHAIN_MEMORY_BUDGET`` changes it, as a percentage (``80%``) or a size
