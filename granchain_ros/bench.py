@@ -579,8 +579,8 @@ def sweep_throughput(
     integration alone against the plain loop on the same scenes. All timed in turn in this run."""
     import numba
 
+    from .analysis.metrics import run_metrics
     from .physics.batch import simulate_batch
-    from .sweep import _metrics
 
     amplitudes = np.geomspace(0.3e-6, 2.0e-6, count)
     scenes = [
@@ -593,14 +593,14 @@ def sweep_throughput(
     def one_at_a_time() -> None:
         for scene in scenes:
             r = simulate(scene)
-            _metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
+            run_metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
 
     def batch(n_threads: int) -> Callable[[], None]:
         def run() -> None:
             numba.set_num_threads(n_threads)
             batches[n_threads] = simulate_batch(scenes)
             for scene, r in zip(scenes, batches[n_threads], strict=True):
-                _metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+                run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
 
         return run
 
@@ -610,7 +610,7 @@ def sweep_throughput(
 
     def metrics_only() -> None:
         for scene, r in zip(scenes, batches[1], strict=True):
-            _metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+            run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
 
     loops = []
     for scene in scenes:  # the plain loop's inputs, made outside its timing (as in `throughput`)

@@ -504,7 +504,7 @@ class PaperDrive:
     effect_set: EffectSet
     spheres: int
     search: DriveSearch
-    metrics: dict  # `sweep._metrics` of the 20-cycle run at the amplitude found
+    metrics: dict  # `analysis.metrics.run_metrics` of the 20-cycle run at the amplitude found
     sustained: tuple[int | None, float]  # (k, residual) of a 60-cycle drive at that amplitude
     yields: dict[str, tuple[float, float, str]]  # `yield_excess` of the 20-cycle run
     speed: float  # m/s, `transit` of the 20-cycle run (nan when the impulse was lost)
@@ -575,11 +575,11 @@ def paper_drive(
     progress: Callable[[int, int], None] | None = None,
 ) -> PaperDriveStudy:
     """Run paper-3/6/10 of each effect set at the tip amplitude where sphere 1 peaks at the paper's implied v_m."""
+    from .analysis.metrics import run_metrics
     from .analysis.periodicity import sustained_order
     from .base.errors import SimulationError
     from .physics.batch import simulate_batch
     from .physics.simulate import simulate
-    from .sweep import _metrics
 
     started = time.perf_counter()
     results, skipped = [], []
@@ -604,7 +604,7 @@ def paper_drive(
             except (SceneError, SimulationError) as exc:
                 skipped.append(f"{effect_set.name}, {n} spheres: {exc}")
                 continue
-            metrics = _metrics(at, at.output_rate, r.horn_v, r.v[:, 0], r.output)
+            metrics = run_metrics(at, at.output_rate, r.horn_v, r.v[:, 0], r.output)
             long = at.replaced({"horn.drive.cycles": SUSTAINED_CYCLES,
                                 "duration": SUSTAINED_CYCLES / at.drive.frequency})  # fmt: skip
             (lr,) = simulate_batch([long]) if long.default_solver.method == "verlet" else (simulate(long),)
@@ -793,8 +793,8 @@ def paper_report(
     `grid` is the regime map's (the shipped report: FULL_GRID), `effect_sets` those run at the
     paper's drive; `status` hears (runs done, runs in all) of the root finder's stage.
     """
+    from .analysis.metrics import run_metrics
     from .physics import simulate
-    from .sweep import _metrics
     from .viz.figures import scene_data, write_figures
 
     out = Path(out)
@@ -888,7 +888,7 @@ def paper_report(
         "|---|---|---|---|---|---|---|---|",
     ]
     for n, (scene, r) in runs.items():
-        m = _metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
+        m = run_metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
         p = PAPER[n]
         f = scene.drive.frequency
         diff = (m["impulse_period"] - p["period"]) / p["period"]

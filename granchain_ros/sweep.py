@@ -172,33 +172,6 @@ def scene_for_row(base: dict[str, Any], overrides: dict[str, Any]) -> Scene:
 
 
 # -- one task ---------------------------------------------------------------------------------
-def _metrics(scene: Scene, rate: float, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray) -> dict:
-    from .analysis.periodicity import impulse_order, impulses, spectral_order, sustained_order
-    from .analysis.spectrum import amplitude_spectrum, impulse_period, spectral_lines
-
-    f = scene.drive.frequency
-    lines = spectral_lines(amplitude_spectrum(output, rate))
-    k_spec, k_imp = spectral_order(output, rate, f), impulse_order(output, rate, f)
-    # Over the last drive periods of the burst: meaningful for a long drive (the regime map's 60-cycle sweep).
-    k_sustained, residual = sustained_order(output, rate, f, scene.drive.duration)
-    return {
-        "spheres": scene.spheres,
-        "drive_frequency": f,
-        "tip_amplitude": scene.drive.amplitude,
-        "locking_order": k_spec if k_spec is not None and k_spec == k_imp else None,
-        "spectral_order": k_spec,
-        "impulse_order": k_imp,
-        "impulse_count": len(impulses(output, rate)),
-        "sustained_order": k_sustained,
-        "sustained_residual": residual if np.isfinite(residual) else None,  # None: the record is too short
-        "lowest_line": lines.lowest,
-        "impulse_period": impulse_period(output, rate),
-        "peak_input_velocity": float(np.max(np.abs(horn_v))),
-        "peak_first_velocity": float(np.max(first_v)),
-        "peak_output_velocity": float(np.max(output)),
-    }
-
-
 def _row(rid: str, overrides: dict, status: str, error: str = "", **values: Any) -> dict:
     row = {"row_id": rid, **overrides, **dict.fromkeys(METRICS)}
     row.update(status=status, error=error, **values)
@@ -218,6 +191,7 @@ def run_rows(
     """
     import numba
 
+    from .analysis.metrics import run_metrics
     from .base.errors import SimulationError
     from .physics.batch import simulate_batch
     from .physics.simulate import simulate
@@ -244,7 +218,7 @@ def run_rows(
             r = simulate(scene, solver)
             out[rid] = _row(rid, overrides, "ok", solver=solver.method, solver_setting=solver.setting,
                             seconds=time.perf_counter() - started,
-                            **_metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output))  # fmt: skip
+                            **run_metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output))  # fmt: skip
         except (SimulationError, ValueError, FloatingPointError) as exc:
             out[rid] = _row(rid, overrides, "failed", f"simulation stopped: {exc}")
     if batch:
@@ -256,7 +230,7 @@ def run_rows(
                 out[rid] = _row(rid, overrides, "failed", "simulation stopped: the state became non-finite")
                 continue
             try:
-                metrics = _metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+                metrics = run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
             except (ValueError, FloatingPointError) as exc:
                 out[rid] = _row(rid, overrides, "failed", f"analysis failed: {exc}")
                 continue

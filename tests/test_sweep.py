@@ -8,12 +8,13 @@ import numpy as np
 import pytest
 import yaml
 
+from granchain_ros.analysis.metrics import run_metrics
 from granchain_ros.analysis.periodicity import impulse_order, locked_order, spectral_order
 from granchain_ros.base.errors import SweepError
 from granchain_ros.cli import main
 from granchain_ros.physics import load_scene, simulate
 from granchain_ros.physics.batch import simulate_batch
-from granchain_ros.sweep import _metrics, parse_sweep, read_results, row_id, run_rows, run_sweep
+from granchain_ros.sweep import parse_sweep, read_results, row_id, run_rows, run_sweep
 
 
 def test_batch_kernel_matches_simulate_scene_by_scene() -> None:
@@ -46,7 +47,7 @@ def test_the_paper_chains_lock_at_f2_f3_f4() -> None:
         assert spectral_order(r.output, rate, f) == k
         assert impulse_order(r.output, rate, f) == k
         assert locked_order(r.output, rate, f) == k
-        row = _metrics(scene, rate, r.horn_v, r.v[:, 0], r.output)
+        row = run_metrics(scene, rate, r.horn_v, r.v[:, 0], r.output)
         assert row["locking_order"] == k and row["impulse_period"] == pytest.approx(period, rel=0.03)
 
 
@@ -109,7 +110,7 @@ def test_small_sweep_on_a_local_cluster_resumes(tmp_path: Path) -> None:
     row = next(r for r in rows if r["chain.spheres"] == 6 and r["horn.drive.amplitude"] == 2.0e-6)
     scene = load_scene("paper-6", {"chain.spheres": 6, "horn.drive.amplitude": 2.0e-6, "duration": 150e-6})
     r = simulate(scene)
-    direct = _metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
+    direct = run_metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
     for key in ("peak_output_velocity", "peak_first_velocity", "lowest_line", "impulse_period"):
         assert row[key] == pytest.approx(direct[key], rel=1e-9), key
     # Run again: the ok rows are skipped, only the failed ones are tried (and fail) again.
