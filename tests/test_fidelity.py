@@ -8,7 +8,6 @@ import math
 import numpy as np
 import pytest
 
-from granchain_ros import report
 from granchain_ros.analysis.nesterenko import long_wave_speed, transit
 from granchain_ros.analysis.periodicity import (
     SUSTAINED_THRESHOLD,
@@ -17,7 +16,8 @@ from granchain_ros.analysis.periodicity import (
     sustained_order,
 )
 from granchain_ros.physics import EFFECTS, load_scene, simulate
-from granchain_ros.report import EFFECT_SETS, PAPER, EffectSet, drive_for_peak, paper_drive, paper_peak_velocity
+from granchain_ros.studies import report
+from granchain_ros.studies.report import EFFECT_SETS, PAPER, EffectSet, drive_for_peak, paper_drive, paper_peak_velocity
 
 F = 73e3  # Hz
 RATE = 100e6  # Hz, the built-in scenes' output rate

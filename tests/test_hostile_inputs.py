@@ -529,7 +529,7 @@ def test_a_second_writer_of_one_output_refuses_and_the_first_finishes(tmp_path):
     one_line(err, str(results), "is being written by another granchain process")
     stdout, stderr = a.communicate(timeout=120)
     assert a.returncode == 0 and "6 rows, 0 already done, 6 run (0 failed)" in stdout, stderr
-    from granchain_ros.sweep import read_results
+    from granchain_ros.studies.sweep import read_results
 
     assert [r["status"] for r in read_results(results)] == ["ok"] * 6
 
@@ -588,7 +588,7 @@ def test_a_sweep_signalled_with_its_process_group_saves_every_finished_row(tmp_p
     stdout, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 130, stdout + stderr
     assert "Traceback" not in stderr
-    from granchain_ros.sweep import read_results
+    from granchain_ros.studies.sweep import read_results
 
     rows = read_results(results)
     ran = int(stdout.split(" already done, ")[1].split(" run")[0])

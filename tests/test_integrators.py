@@ -123,9 +123,9 @@ def test_dop853_dense_output_is_of_order_7():
 def test_the_numpy_right_hand_side_of_the_benchmark_is_the_same_physics():
     """bench.numpy_rhs (the right-hand side a user would write in numpy) against the compiled one, at states with
     open and closed contacts, during the burst and in the ring-down, with and without the effects."""
-    from granchain_ros.bench import numpy_rhs
     from granchain_ros.physics.integrators import GeneralIntegration
     from granchain_ros.physics.rhs import scipy_rhs
+    from granchain_ros.studies.bench import numpy_rhs
 
     rng = np.random.default_rng(7)
     for overrides in ({}, {"effects": [], "damping": None, "precompression": None, "horn.q_factor": None}):

@@ -17,14 +17,13 @@ PACKAGE = Path(__file__).resolve().parent.parent / "granchain_ros"
 #: never from a floor above it, and never from another package on its own floor. This list is the
 #: one place the order is written.
 LAYERS: list[tuple[str, ...]] = [
-    # the base: no physics
     ("granchain_ros", "base"),  # errors, validation, env, text files, YAML input, outputs, limits
     ("physics",),  # the ground floor: scenes, solvers, kernels, simulate
     ("analysis", "instruments", "io"),  # spectra and accuracy; instrument models and drivers; files
-    ("viz", "sweep", "stress"),  # views and figures; sweeps on Dask; the stress cases
-    ("report",),  # the paper report and the regime map
+    ("viz",),  # views and figures
     ("nodes",),  # the rclpy node suite (thin wrappers over the floors below)
-    ("bench", "launch_files"),  # benchmarks; the launch-file runner
+    ("studies",),  # sweeps on Dask, the stress cases, the paper report and regime map, benchmarks
+    ("launch_files",),  # the launch-file runner
     ("cli",),  # the granchain command
 ]
 

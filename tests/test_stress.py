@@ -9,12 +9,12 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from granchain_ros import stress
 from granchain_ros.base.errors import SceneError, SimulationError
 from granchain_ros.cli import main
 from granchain_ros.physics import Block, ChainStepper, Solver, chain_constants, iter_blocks, load_scene, simulate
 from granchain_ros.physics.stability import step_limit
-from granchain_ros.stress import ALL_METHODS, FAST_METHODS, balance_error
+from granchain_ros.studies import stress
+from granchain_ros.studies.stress import ALL_METHODS, FAST_METHODS, balance_error
 
 
 def run(scene, method, setting):

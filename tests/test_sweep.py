@@ -14,7 +14,7 @@ from granchain_ros.base.errors import SweepError
 from granchain_ros.cli import main
 from granchain_ros.physics import load_scene, simulate
 from granchain_ros.physics.batch import simulate_batch
-from granchain_ros.sweep import parse_sweep, read_results, row_id, run_rows, run_sweep
+from granchain_ros.studies.sweep import parse_sweep, read_results, row_id, run_rows, run_sweep
 
 
 def test_batch_kernel_matches_simulate_scene_by_scene() -> None:

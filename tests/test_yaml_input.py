@@ -11,7 +11,7 @@ from granchain_ros.base.yaml_input import dump_yaml, load_yaml, read_yaml
 from granchain_ros.instruments.lab import load_lab
 from granchain_ros.physics import load_scene
 from granchain_ros.physics.scene import parse_override, scene_source
-from granchain_ros.sweep import load_sweep
+from granchain_ros.studies.sweep import load_sweep
 
 SCENE = """\
 name: tiny

@@ -67,13 +67,13 @@ def _common(p: argparse.ArgumentParser, repeats: int) -> None:
 
 
 def _bench():  # noqa: ANN202 - the module, imported when a benchmark runs
-    from .. import bench
+    from ..studies import bench
 
     return bench
 
 
 def _stress(args: argparse.Namespace, emit: Callable[[str], None]) -> None:
-    from ..stress import table
+    from ..studies.stress import table
 
     table(hard=args.hard, emit=emit)
 

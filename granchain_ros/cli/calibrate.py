@@ -47,7 +47,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..sweep import check_scheduler, check_workers
+    from ..studies.sweep import check_scheduler, check_workers
 
     check_workers(args.workers)
     check_scheduler(args.scheduler)
@@ -122,7 +122,7 @@ def _calibrate(args: argparse.Namespace) -> int:
     client = cluster = None
     try:
         if args.workers or args.scheduler:
-            from ..sweep import open_client
+            from ..studies.sweep import open_client
 
             client, cluster = open_client(args.scheduler, args.workers or (os.cpu_count() or 1))
             global_evaluate = _dask_evaluator(client)
@@ -130,7 +130,7 @@ def _calibrate(args: argparse.Namespace) -> int:
                            global_evaluate=global_evaluate)  # fmt: skip
     finally:
         if client is not None:
-            from ..sweep import close_client
+            from ..studies.sweep import close_client
 
             close_client(client, cluster)
     say(None)

@@ -39,7 +39,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 @contextmanager
 def _checked(args: argparse.Namespace) -> Iterator[None]:
     """Refuse bad --workers, --scheduler or --out before the report starts; hold the folder's lock meanwhile."""
-    from ..sweep import check_scheduler, check_workers
+    from ..studies.sweep import check_scheduler, check_workers
 
     check_workers(args.workers)
     check_scheduler(args.scheduler)
@@ -48,7 +48,7 @@ def _checked(args: argparse.Namespace) -> Iterator[None]:
 
 
 def paper(args: argparse.Namespace) -> int:
-    from ..report import EFFECT_SETS, FULL_GRID, SMALL_GRID, paper_report, quick_effect_sets
+    from ..studies.report import EFFECT_SETS, FULL_GRID, SMALL_GRID, paper_report, quick_effect_sets
 
     with _checked(args):
         path = paper_report(args.out, workers=args.workers, scheduler=args.scheduler, progress=rows_bar("regime map"),
@@ -60,7 +60,7 @@ def paper(args: argparse.Namespace) -> int:
 
 
 def regime_map(args: argparse.Namespace) -> int:
-    from ..report import FULL_GRID, SMALL_GRID, regime_map, regime_summary, regime_table
+    from ..studies.report import FULL_GRID, SMALL_GRID, regime_map, regime_summary, regime_table
 
     with _checked(args):
         result = regime_map(args.out, workers=args.workers, scheduler=args.scheduler, progress=rows_bar("regime map"),

@@ -17,7 +17,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..sweep import check_scheduler, check_workers, load_sweep, run_sweep
+    from ..studies.sweep import check_scheduler, check_workers, load_sweep, run_sweep
 
     check_workers(args.workers)
     check_scheduler(args.scheduler)

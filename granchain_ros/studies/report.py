@@ -23,8 +23,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .analysis.nesterenko import long_wave_speed, profile_half_width, solitary_wave_speed, solitary_wave_width, transit
-from .analysis.periodicity import (
+from ..analysis.nesterenko import long_wave_speed, profile_half_width, solitary_wave_speed, solitary_wave_width, transit
+from ..analysis.periodicity import (
     LINE_TOLERANCE_BINS,
     SUSTAINED_CYCLES,
     SUSTAINED_MAX_ORDER,
@@ -32,11 +32,11 @@ from .analysis.periodicity import (
     SUSTAINED_THRESHOLD,
     multiple_of,
 )
-from .analysis.spectrum import amplitude_spectrum, spectral_lines
-from .base.errors import SceneError
-from .base.outputs import write_atomic
-from .physics import EFFECTS, Scene, load_scene
-from .physics.materials import MATERIALS
+from ..analysis.spectrum import amplitude_spectrum, spectral_lines
+from ..base.errors import SceneError
+from ..base.outputs import write_atomic
+from ..physics import EFFECTS, Scene, load_scene
+from ..physics.materials import MATERIALS
 from .sweep import Sweep, parse_sweep, run_sweep
 
 
@@ -268,7 +268,7 @@ def _order_axes(ax: Any, rows: list[dict], column: str, title: str) -> Any:
 
 
 def _regime_figure(result: RegimeMap, path: Path, marks: Mapping[int, float]) -> Path:
-    from .viz.figures import save_figure, subplots
+    from ..viz.figures import save_figure, subplots
 
     fig, (left, right) = subplots(1, 2, figsize=(15, 5.5))
     _order_axes(
@@ -397,8 +397,8 @@ class DriveSearch:
 def first_sphere_peaks(scenes: Sequence[Scene]) -> list[float]:
     """Sphere 1's peak velocity [m/s] over each scene's run (nan when it went non-finite); Verlet scenes in one
     batch-kernel call, others through `simulate`."""
-    from .physics.batch import simulate_batch
-    from .physics.simulate import simulate
+    from ..physics.batch import simulate_batch
+    from ..physics.simulate import simulate
 
     if all(s.default_solver.method == "verlet" for s in scenes):
         return [float(np.max(r.first_v)) if r.finite else float("nan") for r in simulate_batch(list(scenes))]
@@ -575,11 +575,11 @@ def paper_drive(
     progress: Callable[[int, int], None] | None = None,
 ) -> PaperDriveStudy:
     """Run paper-3/6/10 of each effect set at the tip amplitude where sphere 1 peaks at the paper's implied v_m."""
-    from .analysis.metrics import run_metrics
-    from .analysis.periodicity import sustained_order
-    from .base.errors import SimulationError
-    from .physics.batch import simulate_batch
-    from .physics.simulate import simulate
+    from ..analysis.metrics import run_metrics
+    from ..analysis.periodicity import sustained_order
+    from ..base.errors import SimulationError
+    from ..physics.batch import simulate_batch
+    from ..physics.simulate import simulate
 
     started = time.perf_counter()
     results, skipped = [], []
@@ -676,7 +676,7 @@ def effect_set_answer(study: PaperDriveStudy) -> list[str]:
 
 
 def _effect_set_figure(study: PaperDriveStudy, path: Path) -> Path:
-    from .viz.figures import save_figure, subplots
+    from ..viz.figures import save_figure, subplots
 
     sets = study.sets()
     fig, axes = subplots(1, len(PAPER), figsize=(15, 1.6 + 0.42 * len(sets)), sharey=True)
@@ -704,7 +704,7 @@ def _effect_set_figure(study: PaperDriveStudy, path: Path) -> Path:
 
 
 def _paper_drive_figure(study: PaperDriveStudy, best: EffectSet, path: Path) -> Path:
-    from .viz.figures import save_figure, subplots
+    from ..viz.figures import save_figure, subplots
 
     shown = list(dict.fromkeys([EFFECT_SETS[0], best]))
     fig, axes = subplots(len(PAPER), 2, figsize=(13, 2.6 * len(PAPER)))
@@ -734,7 +734,7 @@ def _paper_drive_figure(study: PaperDriveStudy, best: EffectSet, path: Path) -> 
 
 # -- the paper report -----------------------------------------------------------------------------
 def _chain_figure(scene, r, path: Path) -> Path:  # noqa: ANN001
-    from .viz.figures import waveform_and_spectrum
+    from ..viz.figures import waveform_and_spectrum
 
     title = f"{scene.spheres} spheres, tip amplitude {scene.drive.amplitude * 1e6:.1f} um"
     return waveform_and_spectrum(r.t, r.horn_v, r.output, path, title, scene.drive.frequency)
@@ -748,7 +748,7 @@ def _line_marks(output: np.ndarray, rate: float, base: float, up_to: float = 200
 
 
 def _spectra_figure(runs: dict, path: Path) -> Path:
-    from .viz.figures import save_figure, subplots
+    from ..viz.figures import save_figure, subplots
 
     fig, axes = subplots(len(runs), 1, figsize=(9, 2.4 * len(runs)), sharex=True)
     for ax, (n, (scene, r)) in zip(axes, runs.items(), strict=True):
@@ -793,9 +793,9 @@ def paper_report(
     `grid` is the regime map's (the shipped report: FULL_GRID), `effect_sets` those run at the
     paper's drive; `status` hears (runs done, runs in all) of the root finder's stage.
     """
-    from .analysis.metrics import run_metrics
-    from .physics import simulate
-    from .viz.figures import scene_data, write_figures
+    from ..analysis.metrics import run_metrics
+    from ..physics import simulate
+    from ..viz.figures import scene_data, write_figures
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)

@@ -11,10 +11,10 @@ from collections.abc import Callable
 
 import numpy as np
 
-from .analysis.energy import energy_balance, mechanical_energy
-from .physics import Solver, chain_constants, iter_blocks, load_scene, simulate
-from .physics.contact import overlaps
-from .physics.scene import Scene
+from ..analysis.energy import energy_balance, mechanical_energy
+from ..physics import Solver, chain_constants, iter_blocks, load_scene, simulate
+from ..physics.contact import overlaps
+from ..physics.scene import Scene
 
 #: The integrators every case runs with, at their everyday settings.
 FAST_METHODS: list[tuple[str, float]] = [("verlet", 1e-9), ("rk4", 1e-9), ("dopri5", 1e-8), ("dop853", 1e-8)]
@@ -131,8 +131,8 @@ def horn_yield(method: str, setting: float) -> dict:
 
 def residual_overlaps(scene: Scene, r) -> np.ndarray:  # noqa: ANN001
     """delta_p [m] of the N+1 contacts at the end of a run, from its output (analysis.energy's sampled history)."""
-    from .physics.contact import RESIDUAL_OVERLAP
-    from .physics.kernels import kernel_effects, sampled_contact_terms
+    from ..physics.contact import RESIDUAL_OVERLAP
+    from ..physics.kernels import kernel_effects, sampled_contact_terms
 
     c = chain_constants(scene)
     chain = c.arrays()

@@ -14,11 +14,11 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from .physics import load_scene, simulate
-from .physics.contact import chain_constants
-from .physics.scene import Scene
-from .physics.simulate import horn_steps
-from .physics.stepper import ChainStepper
+from ..physics import load_scene, simulate
+from ..physics.contact import chain_constants
+from ..physics.scene import Scene
+from ..physics.simulate import horn_steps
+from ..physics.stepper import ChainStepper
 
 #: Where a benchmark writes its Markdown lines.
 Emit = Callable[[str], None]
@@ -232,9 +232,9 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
     import subprocess
     import sys
 
-    from .analysis.summary import summarize
-    from .nodes.graph import run_graph
-    from .physics import simulate
+    from ..analysis.summary import summarize
+    from ..nodes.graph import run_graph
+    from ..physics import simulate
 
     overrides = {"duration": duration} if duration else {}
     scene = load_scene(scene_name, overrides)
@@ -329,9 +329,9 @@ def accuracy(scene_name: str, methods: Sequence[str] | None = None, out_dir: str
     """
     from matplotlib.figure import Figure
 
-    from .analysis.accuracy import LADDERS, REFERENCE_METHOD, REFERENCE_RTOL, measure, reference_solution
-    from .physics.solver import Solver
-    from .viz.figures import save_figure
+    from ..analysis.accuracy import LADDERS, REFERENCE_METHOD, REFERENCE_RTOL, measure, reference_solution
+    from ..physics.solver import Solver
+    from ..viz.figures import save_figure
 
     scene = load_scene(scene_name, {"duration": window} if window else None)
     methods = list(methods or LADDERS)
@@ -494,8 +494,8 @@ def numpy_peers(scene: Scene, reference, repeats: int, emit: Emit) -> dict[str, 
     (relative L2 error, wall time [s]) per tolerance, and their table."""
     from scipy.integrate import solve_ivp
 
-    from .analysis.errors import output_errors
-    from .physics.integrators import tolerances
+    from ..analysis.errors import output_errors
+    from ..physics.integrators import tolerances
 
     grid = scene.time_grid()
     t_eval = grid.sample_times()
@@ -529,7 +529,7 @@ def numpy_peers(scene: Scene, reference, repeats: int, emit: Emit) -> dict[str, 
 
 def effects(scene_name: str, repeats: int = 5, emit: Emit = print) -> list[dict]:
     """Cost per step of the Verlet kernel for each effect set: effects not called for cost nothing."""
-    from .physics.kernels import KERNEL_EFFECTS
+    from ..physics.kernels import KERNEL_EFFECTS
 
     base = load_scene(scene_name)
     steps = 400_000
@@ -579,8 +579,8 @@ def sweep_throughput(
     integration alone against the plain loop on the same scenes. All timed in turn in this run."""
     import numba
 
-    from .analysis.metrics import run_metrics
-    from .physics.batch import simulate_batch
+    from ..analysis.metrics import run_metrics
+    from ..physics.batch import simulate_batch
 
     amplitudes = np.geomspace(0.3e-6, 2.0e-6, count)
     scenes = [
@@ -663,7 +663,7 @@ CALIBRATE_GOAL = 30.0  # s
 
 def _measured_scene(scene: Scene, velocity: np.ndarray, rate: float) -> Scene:
     """`scene` driven by the tip velocity `velocity` [m/s] sampled at `rate` [Hz] (`Scene.driven_by`)."""
-    from .physics.measured import SampledDrive
+    from ..physics.measured import SampledDrive
 
     return scene.driven_by(SampledDrive(velocity, rate, source="synthetic.csv"))
 
@@ -677,7 +677,7 @@ def calibrate_benchmark(repeats: int = 1, emit: Emit = print) -> dict:
     accuracy of the measured drive: the closed-form burst against the same burst sampled at
     10 MHz, without and with 1 mm/s rms noise, as the relative L2 of the output.
     """
-    from .analysis.calibration import Data, calibrate, calibration_scene
+    from ..analysis.calibration import Data, calibrate, calibration_scene
 
     rate, duration, noise = 10.0e6, 300e-6, 1.0e-3
     truth = {"damping": 0.40, "precompression": 0.018}

@@ -35,12 +35,12 @@ from typing import Any
 
 import numpy as np
 
-from .base.errors import FileError, OptionError, SceneError, SweepError, shown
-from .base.limits import ROWS_VARIABLE, check_memory, max_sweep_rows, size
-from .base.outputs import Interrupts, atomic_path, check_output, hold_output
-from .base.validation import read_yaml_file
-from .physics.scene import Scene, scene_from_dict, scene_source, set_dotted
-from .physics.solver import Solver
+from ..base.errors import FileError, OptionError, SceneError, SweepError, shown
+from ..base.limits import ROWS_VARIABLE, check_memory, max_sweep_rows, size
+from ..base.outputs import Interrupts, atomic_path, check_output, hold_output
+from ..base.validation import read_yaml_file
+from ..physics.scene import Scene, scene_from_dict, scene_source, set_dotted
+from ..physics.solver import Solver
 
 #: Columns every row has, besides the swept keys.
 METRICS = (
@@ -191,11 +191,11 @@ def run_rows(
     """
     import numba
 
-    from .analysis.metrics import run_metrics
-    from .base.errors import SimulationError
-    from .physics.batch import simulate_batch
-    from .physics.simulate import simulate
-    from .physics.stability import check_step
+    from ..analysis.metrics import run_metrics
+    from ..base.errors import SimulationError
+    from ..physics.batch import simulate_batch
+    from ..physics.simulate import simulate
+    from ..physics.stability import check_step
 
     numba.set_num_threads(max(1, min(numba_threads, numba.config.NUMBA_NUM_THREADS)))
     out: dict[str, dict] = {}
@@ -242,7 +242,7 @@ def run_rows(
 def resolve_auto(scenes: list[Scene]) -> list[Solver]:
     """Each scene's solver with `auto` resolved: one calibration per distinct physics of the calibration window
     and accuracy target (scenes that differ only in what follows the window, or in the vibrometer, share one)."""
-    from .analysis.accuracy import calibration_window, choose_solver, physics_key
+    from ..analysis.accuracy import calibration_window, choose_solver, physics_key
 
     chosen: dict[tuple[str, float], Solver] = {}
     solvers = []
@@ -358,7 +358,7 @@ def check_scheduler(address: str | None) -> None:
 
 def _row_bytes(scene: Scene, solver: Solver | None) -> int:
     """Memory [bytes] one row takes while it runs: the batch kernel keeps 3 channels; simulate the whole state."""
-    from .base.limits import simulation_bytes
+    from ..base.limits import simulation_bytes
 
     samples = int(scene.duration / scene.output_interval * (1 + 1e-12)) + 1
     if (solver or scene.default_solver).method == "verlet":
