@@ -20,7 +20,7 @@ import pytest
 import yaml
 
 from granchain_ros.base.errors import LaunchFileError, OptionError
-from granchain_ros.launch_files import (
+from granchain_ros.cli.launch import (
     FORMAT_KEYS,
     SUPPORTED_KEYS,
     load_launch_file,

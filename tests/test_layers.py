@@ -2,6 +2,8 @@
 
 Every import statement of every file is read with `ast` (module level, inside functions, under
 `if TYPE_CHECKING:`), resolved to the granchain_ros module it names, and checked against LAYERS.
+The floors are folders: each package named in LAYERS is a folder of granchain_ros, and granchain_ros/
+itself holds no module but __init__.py (and __main__.py), so a loose module fails the walk.
 """
 
 from __future__ import annotations
@@ -23,7 +25,6 @@ LAYERS: list[tuple[str, ...]] = [
     ("viz",),  # views and figures
     ("nodes",),  # the rclpy node suite (thin wrappers over the floors below)
     ("studies",),  # sweeps on Dask, the stress cases, the paper report and regime map, benchmarks
-    ("launch_files",),  # the launch-file runner
     ("cli",),  # the granchain command
 ]
 
@@ -31,7 +32,10 @@ LAYERS: list[tuple[str, ...]] = [
 def _floor(module: str) -> tuple[int, str]:
     """(floor, package) of a granchain_ros module name."""
     parts = module.split(".")
-    package = parts[1] if len(parts) > 1 else "granchain_ros"
+    package = parts[1] if len(parts) > 1 and parts[1] != "__main__" else "granchain_ros"
+    if package != "granchain_ros" and not (PACKAGE / package / "__init__.py").is_file():
+        raise AssertionError(f"{module} is a loose module: granchain_ros/ holds only __init__.py (and __main__.py); "
+                             f"every other module stands in its floor's folder")  # fmt: skip
     for i, floor in enumerate(LAYERS):
         if package in floor:
             return i, package

@@ -5,14 +5,14 @@ from __future__ import annotations
 import sys
 from collections.abc import Sequence
 
-from .. import launch_files
-from ..nodes import introspect
 from . import (
     bench,
     calibrate,
     figures,
+    graph,
     ingest,
     inspection,
+    launch,
     recover,
     replay,
     report,
@@ -25,7 +25,7 @@ from . import (
 from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser
 
 #: The subcommands, in the order `granchain --help` lists them.
-SUBCOMMANDS = (scenes, simulate, run, launch_files, introspect, sweep, report, view, figures, replay, ingest,
+SUBCOMMANDS = (scenes, simulate, run, launch, graph, sweep, report, view, figures, replay, ingest,
                inspection, recover, calibrate, bench)  # fmt: skip
 
 

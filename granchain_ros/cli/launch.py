@@ -40,7 +40,7 @@ from typing import Any, TextIO
 
 import yaml
 
-from .base.errors import LaunchFileError, OptionError
+from ..base.errors import LaunchFileError, OptionError
 
 PACKAGE = "granchain_ros"
 
@@ -438,8 +438,8 @@ def parse_launch_arguments(pairs: Sequence[str]) -> dict[str, str]:
 
 def load_launch_file(path: str | Path, arguments: Mapping[str, str] | None = None) -> LaunchDescription:
     """Read a YAML launch file with its launch arguments set; refuse what is outside the supported subset."""
-    from .base.text_files import read_text
-    from .base.yaml_input import load_yaml
+    from ..base.text_files import read_text
+    from ..base.yaml_input import load_yaml
 
     given = dict(arguments or {})
     text = read_text(path, error=LaunchFileError)
@@ -481,7 +481,7 @@ def package_executables() -> dict[str, str]:
 
 
 def _source_executables() -> dict[str, str]:
-    setup = Path(__file__).resolve().parent.parent / "setup.py"
+    setup = Path(__file__).resolve().parents[2] / "setup.py"
     found = re.findall(r'"([\w-]+) = ([\w.]+:\w+)"', setup.read_text()) if setup.is_file() else []
     return dict(found)
 
@@ -658,7 +658,7 @@ class Launcher:
 
 # -- the command --------------------------------------------------------------------------------
 def cmd_launch(args: argparse.Namespace) -> int:
-    from .base.env import set_environment_defaults
+    from ..base.env import set_environment_defaults
 
     set_environment_defaults()  # the nodes inherit it: DDS on this machine unless the user says otherwise
     description = load_launch_file(args.file, parse_launch_arguments(args.arguments))
