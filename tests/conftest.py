@@ -4,23 +4,17 @@ import os
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-import subprocess  # noqa: E402
 import sys  # noqa: E402
+from pathlib import Path  # noqa: E402
 
 import pytest  # noqa: E402
 
-
-def start_run(*args: str) -> subprocess.Popen:
-    """Start `granchain run ...` in a subprocess and return once its graph is running (first progress line)."""
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "granchain_ros.cli", "run", *args],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-    )  # fmt: skip
-    first = proc.stderr.readline()
-    if not first.startswith("running "):
-        proc.kill()
-        pytest.fail(first + proc.stderr.read())
-    return proc
+# The helpers the floors' tests share, imported by their bare names from every folder: runs.py,
+# independent_rig.py (tests/), make_rig and simulated_rig (tests/visa/).
+TESTS = Path(__file__).resolve().parent
+for folder in (TESTS / "visa", TESTS):
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
 
 
 @pytest.fixture

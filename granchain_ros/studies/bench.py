@@ -444,7 +444,7 @@ def numpy_rhs(scene: Scene) -> Callable[[float, np.ndarray], np.ndarray]:
     y = [u_1..u_N, v_1..v_N]; the contacts are vectorised; the horn tip is the resonator's closed
     form written out in numpy (complex phasor for the steady part, the damped transient that starts
     the tip at rest, the free ring-down after the burst). Same physics as `physics.rhs.derivative`
-    (tests/test_integrators.py holds the two together).
+    (tests/physics/test_integrators.py holds the two together).
     """
     c = chain_constants(scene)
     n = scene.spheres

@@ -1,6 +1,6 @@
 """The hard cases of the stress suite: each runs a scene and returns what it measured.
 
-`tests/test_stress.py` holds these figures to their bounds; `granchain bench stress` prints
+`tests/studies/test_stress.py` holds these figures to their bounds; `granchain bench stress` prints
 them as the table in docs/stability.md (`--markdown docs/stability.md` rewrites it there).
 """
 

@@ -6,9 +6,9 @@ import time
 import numpy as np
 import pytest
 import yaml
-from conftest import start_run
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
+from runs import start_run
 
 from granchain_ros.cli import main
 from granchain_ros.io.mcap_session import SessionError, inspect_session, recover

@@ -115,7 +115,7 @@ def check(cases: list[dict], results: list[dict]) -> None:
 
 # --------------------------------------------------------------------------- the corpus
 
-SCENE = (Path(__file__).resolve().parent.parent / "granchain_ros" / "scenes" / "paper-3.yaml").read_text()
+SCENE = (Path(__file__).resolve().parents[2] / "granchain_ros" / "scenes" / "paper-3.yaml").read_text()
 #: A billion laughs inside `effects`: nine levels of ten aliases each.
 ALIAS_BOMB = "effects:\n  - &l0 [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
     f"  - &l{i} [{', '.join([f'*l{i - 1}'] * 10)}]\n" for i in range(1, 9)
@@ -190,7 +190,7 @@ def test_scene_sweep_and_lab_files(corpus, tmp_path):
         case("simulate", "paper-3", "--set", "effects=[contact_damping, telepathy]", expect="telepathy"),
         case("simulate", "paper-3", "--set", "nonsense", expect="nonsense"),
     ]
-    lab_text = (Path(__file__).resolve().parent.parent / "docs" / "lab.example.yaml").read_text()
+    lab_text = (Path(__file__).resolve().parents[2] / "docs" / "lab.example.yaml").read_text()
     for label, text, said in (
         ("missing-library", lab_text.replace('visa_library: ""', "visa_library: /nonexistent/libvisa.so"),
          "/nonexistent/libvisa.so"),

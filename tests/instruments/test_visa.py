@@ -11,9 +11,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+import make_rig
 import numpy as np
 import pytest
 import yaml
+from simulated_rig import ERROR_QUERIES, GENERATOR, RIG, SCOPE, lab, spy_on_the_wire
 
 from granchain_ros.base.errors import LabError
 from granchain_ros.instruments.lab import load_lab, parse_lab
@@ -21,10 +23,7 @@ from granchain_ros.instruments.rig import open_digitizer, open_generator, query_
 from granchain_ros.instruments.visa import InstrumentError
 from granchain_ros.physics.drive import ToneBurst
 
-HERE = Path(__file__).parent
-sys.path.insert(0, str(HERE / "visa"))
-import make_rig  # noqa: E402
-from simulated_rig import ERROR_QUERIES, GENERATOR, RIG, SCOPE, lab, spy_on_the_wire  # noqa: E402
+HERE = Path(__file__).resolve().parents[1]  # tests/, where visa/ (the simulated rig) is
 
 
 @pytest.fixture

@@ -28,7 +28,7 @@ from granchain_ros.cli.launch import (
     parse_launch_arguments,
 )
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 LAUNCH = REPO / "launch"
 RIG = LAUNCH / "rig.launch.yaml"
 TWO_RIGS = LAUNCH / "two_rigs.launch.yaml"

@@ -6,10 +6,10 @@ import sys
 import numpy as np
 import pytest
 import rclpy
-from conftest import start_run
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
+from runs import start_run
 
 from granchain_ros.analysis.spectrum import amplitude_spectrum, impulse_period, spectral_lines
 from granchain_ros.nodes.chain import ChainNode

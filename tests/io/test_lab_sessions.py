@@ -10,10 +10,10 @@ import time
 
 import numpy as np
 import pytest
-from conftest import start_run
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
+from runs import start_run
 
 from granchain_ros.io.mcap_session import inspect_session, recover
 from granchain_ros.nodes.graph import run_graph

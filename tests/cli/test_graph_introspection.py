@@ -10,7 +10,7 @@ import threading
 import numpy as np
 import pytest
 import yaml
-from conftest import start_run
+from runs import start_run
 
 from granchain_ros.cli import main
 

@@ -20,7 +20,7 @@ from mcap_ros2.decoder import DecoderFactory
 from granchain_ros.io.mcap_session import inspect_session
 from granchain_ros.physics import load_scene, simulate
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 TWO_RIGS = REPO / "launch" / "two_rigs.launch.yaml"
 
 

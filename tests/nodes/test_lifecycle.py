@@ -5,21 +5,17 @@ from __future__ import annotations
 
 import subprocess
 import sys
-from pathlib import Path
 
+import make_rig
 import pytest
 import yaml
 from lifecycle_msgs.msg import Transition
 from lifecycle_msgs.srv import ChangeState, GetState
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
+from simulated_rig import ERROR_QUERIES, GENERATOR, SCOPE, lab, spy_on_the_wire
 
 from granchain_ros.instruments.lab import parse_lab, section_yaml
-
-HERE = Path(__file__).parent
-sys.path.insert(0, str(HERE / "visa"))
-import make_rig  # noqa: E402
-from simulated_rig import ERROR_QUERIES, GENERATOR, SCOPE, lab, spy_on_the_wire  # noqa: E402
 
 SAFE = "APPL:DC DEF,DEF,0"
 

@@ -23,7 +23,7 @@ from granchain_ros.nodes.parameters import Changes, ParameterSpec
 from granchain_ros.nodes.spectrum import SpectrumNode
 from granchain_ros.nodes.vibrometer import VibrometerNode, VirtualVibrometer
 
-DOCS = Path(__file__).parent.parent / "docs" / "nodes.md"
+DOCS = Path(__file__).parents[2] / "docs" / "nodes.md"
 GRAPH_NODES = {
     "function_generator": FunctionGeneratorNode,
     "horn": HornNode,

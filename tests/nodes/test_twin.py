@@ -4,20 +4,17 @@ The sessions are written by tests/independent_rig.py: scipy's DOP853 on a numpy 
 the paper's Eqs. 2-4 with its own horn ODE, sharing nothing with granchain's kernels.
 """
 
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
+from independent_rig import Rig, write_session
 
 from granchain_ros.cli import main
 from granchain_ros.physics import load_scene, simulate
 from granchain_ros.physics.batch import simulate_batch
 from granchain_ros.physics.measured import DriveStream, SampledDrive
-
-sys.path.insert(0, str(Path(__file__).parent))
-from independent_rig import Rig, write_session  # noqa: E402
 
 RATE = 10.0e6  # Hz, the vibrometer's
 #: What docs/twin.md states the measured drive costs (relative L2 of the output, paper-6, 300 us, 10 MHz; its
@@ -288,7 +285,7 @@ def test_live_twin_equals_simulate_on_the_calibrated_scene_sample_for_sample(tmp
 
 
 def test_twin_with_a_lab_whose_digitizer_has_no_input_channel_is_refused(tmp_path, capsys):
-    lab = Path(__file__).parent.parent / "docs" / "lab.example.yaml"  # its input channel is commented out
+    lab = Path(__file__).parents[2] / "docs" / "lab.example.yaml"  # its input channel is commented out
     assert main(["run", "paper-3", "--instruments", str(lab), "--twin"]) == 2
     err = one_line_error(capsys, "option error")
     assert "input channel" in err and "digitizer" in err

@@ -17,7 +17,7 @@ from granchain_ros.instruments.lab import load_lab, parse_lab
 from granchain_ros.instruments.rig import open_generator, query_identities
 from granchain_ros.instruments.visa import InstrumentError, missing_piece, resource_manager, visa_backend
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 IDN = "HEWLETT-PACKARD,33120A,0,8.0-5.0-1.0"
 NO_ERROR = '+0,"No error"'
 
