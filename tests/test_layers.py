@@ -2,6 +2,8 @@
 
 Every import statement of every file is read with `ast` (module level, inside functions, under
 `if TYPE_CHECKING:`), resolved to the granchain_ros module it names, and checked against LAYERS.
+The floors are folders: each package named in LAYERS is a folder of granchain_ros, and granchain_ros/
+itself holds no module but __init__.py (and __main__.py), so a loose module fails the walk.
 """
 
 from __future__ import annotations
@@ -17,14 +19,12 @@ PACKAGE = Path(__file__).resolve().parent.parent / "granchain_ros"
 #: never from a floor above it, and never from another package on its own floor. This list is the
 #: one place the order is written.
 LAYERS: list[tuple[str, ...]] = [
-    # the base: no physics
-    ("granchain_ros", "errors", "validation", "env", "text_files", "yaml_input", "outputs", "limits"),
+    ("granchain_ros", "base"),  # errors, validation, env, text files, YAML input, outputs, limits
     ("physics",),  # the ground floor: scenes, solvers, kernels, simulate
     ("analysis", "instruments", "io"),  # spectra and accuracy; instrument models and drivers; files
-    ("viz", "sweep", "stress"),  # views and figures; sweeps on Dask; the stress cases
-    ("report",),  # the paper report and the regime map
+    ("viz",),  # views and figures
     ("nodes",),  # the rclpy node suite (thin wrappers over the floors below)
-    ("bench", "launch_files"),  # benchmarks; the launch-file runner
+    ("studies",),  # sweeps on Dask, the stress cases, the paper report and regime map, benchmarks
     ("cli",),  # the granchain command
 ]
 
@@ -32,7 +32,10 @@ LAYERS: list[tuple[str, ...]] = [
 def _floor(module: str) -> tuple[int, str]:
     """(floor, package) of a granchain_ros module name."""
     parts = module.split(".")
-    package = parts[1] if len(parts) > 1 else "granchain_ros"
+    package = parts[1] if len(parts) > 1 and parts[1] != "__main__" else "granchain_ros"
+    if package != "granchain_ros" and not (PACKAGE / package / "__init__.py").is_file():
+        raise AssertionError(f"{module} is a loose module: granchain_ros/ holds only __init__.py (and __main__.py); "
+                             f"every other module stands in its floor's folder")  # fmt: skip
     for i, floor in enumerate(LAYERS):
         if package in floor:
             return i, package

@@ -5,14 +5,14 @@ from __future__ import annotations
 import sys
 from collections.abc import Sequence
 
-from .. import launch_files
-from ..nodes import introspect
 from . import (
     bench,
     calibrate,
     figures,
+    graph,
     ingest,
     inspection,
+    launch,
     recover,
     replay,
     report,
@@ -25,7 +25,7 @@ from . import (
 from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser
 
 #: The subcommands, in the order `granchain --help` lists them.
-SUBCOMMANDS = (scenes, simulate, run, launch_files, introspect, sweep, report, view, figures, replay, ingest,
+SUBCOMMANDS = (scenes, simulate, run, launch, graph, sweep, report, view, figures, replay, ingest,
                inspection, recover, calibrate, bench)  # fmt: skip
 
 
@@ -40,7 +40,7 @@ def build_parser() -> OneLineParser:
 def parse_arguments(argv: Sequence[str] | None = None) -> object:
     """The parsed command line; what follows a `--` are ROS arguments (`--ros-args ...`) for the commands that
     start nodes (`args.ros_args`), refused with one line by the others."""
-    from ..errors import OptionError
+    from ..base.errors import OptionError
 
     argv = list(sys.argv[1:] if argv is None else argv)
     ros_args: list[str] = []
@@ -75,10 +75,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _main(argv: Sequence[str] | None) -> int:
-    from ..env import set_environment_defaults
-    from ..errors import InputError, SimulationError
+    from ..base.env import set_environment_defaults
+    from ..base.errors import InputError, SimulationError
+    from ..base.outputs import Interrupts
     from ..instruments.visa import InstrumentError
-    from ..outputs import Interrupts
 
     set_environment_defaults()
     try:

@@ -67,13 +67,13 @@ def _common(p: argparse.ArgumentParser, repeats: int) -> None:
 
 
 def _bench():  # noqa: ANN202 - the module, imported when a benchmark runs
-    from .. import bench
+    from ..studies import bench
 
     return bench
 
 
 def _stress(args: argparse.Namespace, emit: Callable[[str], None]) -> None:
-    from ..stress import table
+    from ..studies.stress import table
 
     table(hard=args.hard, emit=emit)
 
@@ -93,7 +93,7 @@ def _run(
             lines.append(line)
 
         if args.markdown and not str(args.markdown).endswith(".md"):
-            from ..errors import OptionError
+            from ..base.errors import OptionError
 
             raise OptionError("--markdown", args.markdown, "must be a Markdown file ending in .md")
         with held_outputs([("--markdown", args.markdown)], folders=[("--out", getattr(args, "out", None))]):

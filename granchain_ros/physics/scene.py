@@ -20,11 +20,11 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..errors import InputError, SceneError, shown
-from ..text_files import read_text
-from ..validation import number as _number
-from ..validation import whole_number as _integer
-from ..yaml_input import MAX_BYTES, dump_yaml, load_yaml
+from ..base.errors import InputError, SceneError, shown
+from ..base.text_files import read_text
+from ..base.validation import number as _number
+from ..base.validation import whole_number as _integer
+from ..base.yaml_input import MAX_BYTES, dump_yaml, load_yaml
 from .drive import Horn, ToneBurst
 from .materials import MATERIALS, Material
 from .measured import MeasuredDrive, SampledDrive
@@ -64,7 +64,7 @@ EFFECT_DEFAULTS: dict[str, float] = {
 
 
 def yaml_load(text: str) -> Any:
-    """Parse scene YAML text strictly (`granchain_ros.yaml_input`); a refusal is a `SceneError`."""
+    """Parse scene YAML text strictly (`granchain_ros.base.yaml_input`); a refusal is a `SceneError`."""
     return load_yaml(text, "scene YAML", SceneError)
 
 

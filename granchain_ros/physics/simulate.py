@@ -18,7 +18,7 @@ from typing import Callable, Iterator
 
 import numpy as np
 
-from ..errors import SceneError, SimulationError
+from ..base.errors import SceneError, SimulationError
 from .methods import METHODS
 from .methods.base import Block, Integration
 from .methods.verlet import BLOCK_STEPS, ChainStepper, VerletIntegration
@@ -56,11 +56,11 @@ class SimulationResult:
     def save_npz(self, path: str | Path, lock: bool = True) -> None:
         """Write t, u, v, force, horn_u, horn_v (SI units) and the scene YAML (with its solver) to an .npz file.
 
-        Atomically, under the output's lock (`granchain_ros.outputs`; `lock=False` for a cache that several
+        Atomically, under the output's lock (`granchain_ros.base.outputs`; `lock=False` for a cache that several
         processes may fill with the same content): `path` is complete or untouched, and is exactly the name
         given (no ".npz" is added).
         """
-        from ..outputs import atomic_output
+        from ..base.outputs import atomic_output
 
         with atomic_output(path, lock=lock) as f:
             np.savez(

@@ -13,8 +13,8 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from ..errors import SceneError
-from ..validation import number
+from ..base.errors import SceneError
+from ..base.validation import number
 from .methods import ADAPTIVE_METHODS, FIXED_STEP_METHODS
 from .methods import METHOD_NAMES as METHODS  # the registry's names; "auto" with an accuracy target picks one
 

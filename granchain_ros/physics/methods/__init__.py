@@ -10,10 +10,7 @@ effect and a new effect touches no method (docs/methods.md).
 from __future__ import annotations
 
 from importlib import import_module
-from typing import TYPE_CHECKING, NamedTuple
-
-if TYPE_CHECKING:
-    from .base import Integration
+from typing import NamedTuple
 
 
 class Method(NamedTuple):
@@ -27,8 +24,9 @@ class Method(NamedTuple):
     summary: str
 
     @property
-    def integration(self) -> type[Integration]:
-        """The method's `Integration` class (its module imported on first use: scipy only for scipy's methods)."""
+    def integration(self) -> type:
+        """The method's `Integration` class (methods.base), its module imported on first use: the registry imports
+        nothing, so the solver's checks can read it without an import cycle, and scipy loads only for its methods."""
         return getattr(import_module(f"{__name__}.{self.module}"), self.integration_class)
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ...errors import SimulationError
+from ...base.errors import SimulationError
 from ..contact import chain_constants
 from ..drive import drive_steps
 from ..model import EffectSet, sampled_contact_terms

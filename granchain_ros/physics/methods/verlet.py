@@ -19,7 +19,7 @@ from typing import Callable, NamedTuple
 import numpy as np
 from numba import njit
 
-from ...errors import SceneError, SimulationError
+from ...base.errors import SceneError, SimulationError
 from ..contact import MAX_OVERLAP, ChainConstants, chain_constants
 from ..drive import Horn, HornDrive, as_schedule, drive_steps, schedule_motion
 from ..model import EffectSet, accelerations, contact_force, contact_forces, holder_force
