@@ -1,7 +1,10 @@
 """What accuracy costs: reference solutions, measured runs, and choosing a solver for a target error.
 
 `choose_solver` resolves method "auto" (a scene file's `solver: {accuracy: ...}`) into a
-concrete `Solver` once, before anything is simulated: `simulate` itself refuses "auto".
+concrete `Solver` once, before anything is simulated: `simulate` itself refuses "auto". It ranks
+the candidates by a cost model (`COST_PER_EVALUATION`, the work each method's run counted times a
+stated price per pass over the chain), not by a stopwatch, so a scene gets the same choice on
+any machine and at any load.
 
 The reference for a scene is scipy's DOP853 (an 8th-order method and code independent of
 granchain's integrators) at rtol = 1e-13 with the drive-scaled absolute tolerances; over the
@@ -14,6 +17,7 @@ the scene's physics.
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 import time
 from dataclasses import dataclass, replace
@@ -101,6 +105,24 @@ def reference_solution(scene: Scene, use_cache: bool = True) -> SimulationResult
     return result
 
 
+#: The cost model `choose_solver` ranks by: wall time [ns] of one pass over the chain's forces (a right-hand side
+#: evaluation; Verlet's fused step) as a + b N for N spheres, fitted to runs of paper-6 with 3, 6, 12 and 24 spheres
+#: (100 us; Verlet and RK4 at 1 ns, dopri5 and dop853 at rtol 1e-8; minimum of 3) on the 2-core development machine,
+#: 2026-12-18, under load (docs/accuracy.md, "How auto chooses"). scipy's methods are not candidates.
+COST_PER_EVALUATION: dict[str, tuple[float, float]] = {
+    "verlet": (35.0, 1.2),
+    "rk4": (150.0, 2.6),
+    "dopri5": (128.0, 62.0),  # its per-step work (error norm, contact events on the dense output) grows with N
+    "dop853": (123.0, 44.0),
+}
+
+
+def modelled_cost(method: str, spheres: int, evaluations: int, duration: float) -> float:
+    """Wall ms per simulated ms the cost model gives a run of `evaluations` passes over `spheres` spheres."""
+    a, b = COST_PER_EVALUATION[method]
+    return evaluations * (a + b * spheres) * 1e-9 / duration
+
+
 @dataclass(frozen=True)
 class Measurement:
     method: str
@@ -138,17 +160,41 @@ def measure(scene: Scene, solver: Solver, reference: SimulationResult, repeats: 
 
 
 @dataclass(frozen=True)
+class Trial:
+    """One candidate of `choose_solver`: its error in the calibration window and its modelled cost."""
+
+    method: str
+    setting: float
+    error: float  # relative L2 of the output against the reference
+    evaluations: int
+    cost: float  # modelled wall ms per simulated ms (`modelled_cost`)
+
+    def describe(self) -> str:
+        what = f"dt = {self.setting:g} s" if self.method in ("verlet", "rk4") else f"rtol = {self.setting:g}"
+        return f"{self.method} with {what}"
+
+
+@dataclass(frozen=True)
 class Choice:
     solver: Solver
     method: str
     setting: float
     calibration_error: float
-    calibration_cost: float  # wall ms per simulated ms in the calibration
+    calibration_cost: float  # modelled wall ms per simulated ms in the calibration (`modelled_cost`)
+    accuracy: float = float("nan")  # the target relative L2
+    runner_up: Trial | None = None  # the cheapest other method that met the target
 
     def describe(self) -> str:
         what = f"dt = {self.setting:g} s" if self.method in ("verlet", "rk4") else f"rtol = {self.setting:g}"
-        return (f"solver.accuracy: picked {self.method} with {what} (relative L2 {self.calibration_error:.2g} "
-                f"in calibration, {self.calibration_cost:.3g} ms wall per simulated ms)")  # fmt: skip
+        if math.isnan(self.calibration_error):
+            return (f"solver.accuracy: no candidate met relative L2 {self.accuracy:g} in calibration; picked the "
+                    f"finest, {self.method} with {what}")  # fmt: skip
+        line = (f"solver.accuracy: picked {self.method} with {what}: relative L2 {self.calibration_error:.2g} in "
+                f"calibration (target {self.accuracy:g}, with a margin of 2), the lowest modelled cost, "
+                f"{self.calibration_cost:.3g} ms wall per simulated ms")  # fmt: skip
+        if self.runner_up is not None:
+            line += f" (next: {self.runner_up.describe()}, {self.runner_up.cost:.3g} ms)"
+        return line
 
 
 def calibration_window(scene: Scene, window: float = 100e-6) -> Scene:
@@ -162,32 +208,35 @@ def choose_solver(
     window: float = 100e-6,
     candidates: tuple[str, ...] = ("verlet", "rk4", "dopri5"),
 ) -> Choice:
-    """The cheapest method and setting whose relative L2 error of the output meets `accuracy`.
+    """The method and setting of lowest modelled cost whose relative L2 error of the output meets `accuracy`.
 
     Calibration: the first `window` seconds of the scene against its reference; each
     candidate's ladder is walked from coarse to fine until the error is at most half the
-    target (a margin for the longer run), and the cheapest that gets there wins. Long runs
-    of a chain that clatters lose accuracy faster than the window shows; the choice says
-    what it measured. Scenes with the same `physics_key` of their window get the same choice.
+    target (a margin for the longer run); the one that gets there at the lowest cost of the
+    model (`modelled_cost` of the passes over the chain its run counted) wins. Errors and
+    counts are the same on any machine, so the choice is too. Long runs of a chain that
+    clatters lose accuracy faster than the window shows; the choice says what it measured.
+    Scenes with the same `physics_key` of their window get the same choice.
     """
     short = calibration_window(scene, window)
     reference = reference_solution(short)
-    best: Measurement | None = None
+    met: list[Trial] = []
     for method in candidates:
         for setting in LADDERS[method]:
             try:
-                trial = Solver.at(method, setting, scene.output_interval)
-                m = measure(short, trial, reference, repeats=1)
+                result = simulate(short, Solver.at(method, setting, scene.output_interval))
             except (ValueError, SceneError, SimulationError):  # a step that does not fit the grid, or is unstable
                 continue
-            if m.errors.relative_l2 <= 0.5 * accuracy:
-                if best is None or m.cost < best.cost:
-                    best = m
+            error = output_errors(result.output, reference.output, 1.0 / short.output_interval).relative_l2
+            if error <= 0.5 * accuracy:
+                cost = modelled_cost(method, short.spheres, result.evaluations, short.duration)
+                met.append(Trial(method, setting, error, result.evaluations, cost))
                 break
-    if best is None:
+    met.sort(key=lambda trial: (trial.cost, candidates.index(trial.method)))
+    if not met:
         method, setting = "dopri5", LADDERS["dopri5"][-1]
-        error, cost = float("nan"), float("nan")
-    else:
-        method, setting, error, cost = best.method, best.setting, best.errors.relative_l2, best.cost
-    solver = replace(Solver.at(method, setting, scene.output_interval), accuracy=accuracy)
-    return Choice(solver, method, setting, error, cost)
+        solver = replace(Solver.at(method, setting, scene.output_interval), accuracy=accuracy)
+        return Choice(solver, method, setting, float("nan"), float("nan"), accuracy)
+    best = met[0]
+    solver = replace(Solver.at(best.method, best.setting, scene.output_interval), accuracy=accuracy)
+    return Choice(solver, best.method, best.setting, best.error, best.cost, accuracy, met[1] if len(met) > 1 else None)

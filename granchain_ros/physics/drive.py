@@ -225,7 +225,7 @@ _P4, _P5 = -1.65339022054652515390e-06, 4.13813679705723846039e-08
 _EXP_FLOOR = -708.0
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _sincos(x):  # noqa: ANN001, ANN202
     """(sin x, cos x): Cody-Waite reduction by pi/2 in three parts, fdlibm's kernels on [-pi/4, pi/4]."""
     fn = math.floor(x * _INV_PIO2 + 0.5)
@@ -254,7 +254,7 @@ def _sincos(x):  # noqa: ANN001, ANN202
     return s, c
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _exp(x):  # noqa: ANN001, ANN202
     """e^x for x <= 0 (fdlibm's reduction by ln 2 and its rational approximation); 0 below _EXP_FLOOR."""
     xc = max(x, _EXP_FLOOR)
@@ -272,13 +272,13 @@ def _exp(x):  # noqa: ANN001, ANN202
 # ----------------------------------------------------------------------------- the closed form
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _sine_burst(tau, amplitude, w):  # noqa: ANN001, ANN202
     """The bare burst at tau after its start (libm's sine, as ToneBurst computes it)."""
     return amplitude * math.sin(w * tau), amplitude * w * math.cos(w * tau)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _free(tau, x0, v0, decay, wd):  # noqa: ANN001, ANN202
     """Damped free response at tau from the state (x0 [m], v0 [m/s]) at tau = 0."""
     envelope = _exp(-decay * tau)
@@ -289,7 +289,7 @@ def _free(tau, x0, v0, decay, wd):  # noqa: ANN001, ANN202
     return x, v
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _resonant_burst(tau, w, decay, wd, hr, hi):  # noqa: ANN001, ANN202
     """The resonator during the burst: the steady phasor h e^{i w tau} plus the transient that starts it at rest."""
     s, co = _sincos(w * tau)
@@ -297,7 +297,7 @@ def _resonant_burst(tau, w, decay, wd, hr, hi):  # noqa: ANN001, ANN202
     return (hr * s + hi * co) + x, w * (hr * co - hi * s) + v
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _response(tau, c, o):  # noqa: ANN001, ANN202
     """One burst at tau >= 0 after its start; its coefficients are c[o:o+10] (`tip_coefficients`)."""
     w, tb = c[o + 2], c[o + 3]
@@ -329,7 +329,7 @@ def _motion(schedule, t, x, v):  # noqa: ANN001, ANN202
         x[i], v[i] = drive_at(t[i], schedule)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _first_at_or_after(first, dt, start, level, lo, hi):  # noqa: ANN001, ANN202
     """The first j in [lo, hi) with (first + j) dt - start >= level (the times rise with j), else hi."""
     while lo < hi:

@@ -89,7 +89,7 @@ def plastic_force(d, stiffness, plastic, j, record):  # noqa: ANN001, ANN201
     return plastic[UNLOADING_STIFFNESS, j] * e * math.sqrt(e)
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def contact_force(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,  # noqa: ANN001, ANN201
                   record):  # noqa: ANN001  # fmt: skip
     """F_j [N] of contact j: approach u_{j-1} - u_j [m], closing speed v_{j-1} - v_j [m/s],
@@ -118,7 +118,7 @@ def contact_force(effects, approach, closing_speed, stiffness, static_overlap, d
     return f
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def holder_force(effects, v, drag, friction, inverse_slip):  # noqa: ANN001, ANN201
     """The holder's drag on a sphere moving at v [m/s], as the force it resists with [N] (the sphere feels minus it):
     c v + F_c tanh(v / v_r) with holder_friction (else 0). tanh regularises Coulomb's sign(v) over |v| ~ v_r."""

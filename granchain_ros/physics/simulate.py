@@ -47,6 +47,7 @@ class SimulationResult:
     warnings: list[str] = field(default_factory=list)  # near the step limit, beyond Hertz theory, ...
     error: str | None = None  # why the run stopped early (the arrays hold what came before)
     steps: int = 0  # integration steps taken (adaptive methods: accepted steps; scipy's: evaluations)
+    evaluations: int = 0  # passes over the chain's forces (right-hand side evaluations; Verlet: one per step)
 
     @property
     def output(self) -> np.ndarray:
@@ -186,4 +187,4 @@ def _result(
     out = run.output(blocks)
     flags = warnings + hertz_flags(scene, out.u, out.horn_u)
     return SimulationResult(scene, solver, out.t, out.u, out.v, out.force, out.horn_u, out.horn_v, warnings=flags,
-                            steps=run.steps)  # fmt: skip
+                            steps=run.steps, evaluations=run.evaluations)  # fmt: skip

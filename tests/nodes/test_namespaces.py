@@ -181,6 +181,9 @@ def test_two_discoverable_one_process_runs_in_two_namespaces(tmp_path, domain):
         # each run with Ctrl-C, which keeps what was computed.
         listener.spin_until(lambda: all(len(m) >= 5 for m in seen.values()), 240.0,
                             alive=lambda: all(r.poll() is None for r in runs.values()))  # fmt: skip
+        # What the listener took while it kept up: from here it stops reading until the runs end, and a reader
+        # in another process that falls more than the streams' 16 blocks behind loses the oldest (docs/ros.md).
+        taken = {topic: list(blocks) for topic, blocks in seen.items()}
         for r in runs.values():
             if r.poll() is None:
                 r.send_signal(signal.SIGINT)
@@ -214,7 +217,7 @@ def test_two_discoverable_one_process_runs_in_two_namespaces(tmp_path, domain):
         # Discoverable: a process of its own (this test) saw the run's output under its namespace. Joining a
         # running graph, it takes what is published from then on (and the 16 blocks the stream keeps for late
         # readers): contiguous, no gap.
-        blocks = seen[f"{ns}/vibrometer/output/velocity"]
+        blocks = taken[f"{ns}/vibrometer/output/velocity"]
         first = blocks[0].sequence
         assert len(blocks) >= 5 and [m.sequence for m in blocks] == list(range(first, first + len(blocks)))
 

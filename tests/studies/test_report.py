@@ -130,6 +130,7 @@ def test_regime_map_command_rewrites_its_markdown_block(report: Path, tmp_path: 
 
 def test_an_interrupted_regime_map_keeps_its_rows_draws_nothing_and_exits_130(tmp_path):
     import os
+    import re
     import signal
     import subprocess
     import sys
@@ -138,7 +139,8 @@ def test_an_interrupted_regime_map_keeps_its_rows_draws_nothing_and_exits_130(tm
                              "--workers", "1", "--out", str(tmp_path)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE)  # fmt: skip
     seen = b""
-    while b"regime map [" not in seen:  # the first sweep is running (its progress bar is drawn)
+    # Wait for a state, not a time: the first sweep has finished a row (its progress bar shows more than 0%).
+    while not [m for m in re.findall(rb"regime map \[[^\]]*\]\s+([0-9.]+)%", seen) if float(m) > 0.0]:
         chunk = os.read(proc.stderr.fileno(), 4096)
         assert chunk, seen
         seen += chunk

@@ -64,10 +64,18 @@ class Integration:
     whole run's output from the blocks it returned.
     """
 
+    #: Passes over the chain's forces per step (a right-hand side evaluation, or Verlet's fused force pass).
+    EVALUATIONS_PER_STEP = 1
+
     def __init__(self, scene: Scene, solver: Solver, grid: TimeGrid) -> None:
         self.scene, self.solver, self.grid = scene, solver, grid
         self.samples_done = 0
         self.steps = 0  # integration steps (adaptive methods: accepted steps; scipy's: evaluations)
+
+    @property
+    def evaluations(self) -> int:
+        """Passes over the chain's forces so far: the work measure `analysis.accuracy`'s cost model counts."""
+        return self.steps * self.EVALUATIONS_PER_STEP
 
     @property
     def finished(self) -> bool:

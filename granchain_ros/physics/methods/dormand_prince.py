@@ -93,7 +93,7 @@ DOP853_STAGES, DOP853_DENSE = 13, 7
 DOP853_ALL_STAGES = 16
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _dense(theta, y0, dense, levels, i):  # noqa: ANN001, ANN202
     """y_i at theta in [0, 1] of the step: y0 + theta (R0 + (1-theta) (R1 + theta (R2 + (1-theta) (R3 + ...)))).
 
@@ -105,7 +105,7 @@ def _dense(theta, y0, dense, levels, i):  # noqa: ANN001, ANN202
     return y0[i] + theta * acc
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _overlap(precompression, j, horn_u, y, d0, n, theta, y0, dense, levels, use_dense):  # noqa: ANN001, ANN202
     """Overlap of contact j at state y (or at theta on the step's dense output), the tip at horn_u [m]."""
     if j == 0:
@@ -126,7 +126,7 @@ def _overlap(precompression, j, horn_u, y, d0, n, theta, y0, dense, levels, use_
     return d
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _closing_speed(j, horn_v, y, n, theta, y0, dense, levels, use_dense):  # noqa: ANN001, ANN202
     """v_{j-1} - v_j [m/s] of contact j at state y (or at theta on the step's dense output), the tip at horn_v."""
     if j == 0:
@@ -197,14 +197,14 @@ def _fill(y_last, dense, levels, clock, counters, h_out, first, stop, out):  # n
     counters[4] = next_out
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _copy(source, dest):  # noqa: ANN001, ANN202
     """dest[:] = source, as a loop: numba's slice assignment compiles a shape check with its error path (2 s)."""
     for i in range(source.shape[0]):
         dest[i] = source[i]
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _combine(a, s, y, h, stages, out):  # noqa: ANN001, ANN202
     """out = y + h sum_r a[s, r] stages[r] over the stages r < s."""
     for i in range(y.shape[0]):

@@ -8,8 +8,8 @@ from functools import cache
 import numpy as np
 from numba import njit
 
-from ..drive import drive_at
-from ..model import PLASTICITY, derivative, derivative_at_tip, record_plastic_history
+from ..drive import drive_times
+from ..model import PLASTICITY, derivative_at_tip, record_plastic_history
 from .base import GeneralIntegration
 
 
@@ -29,25 +29,28 @@ def _rk4(effects, y, dt, first_step, steps, every, schedule, chain, out):  # noq
     k3 = np.empty(n2)
     k4 = np.empty(n2)
     tmp = np.empty(n2)
+    # The tip at the step's three stage times (t, t + dt/2, t + dt), in one call of the drive: the same numbers
+    # as one `drive_at` per stage, with one call instead of four.
+    times, tip_u, tip_v = np.empty(3), np.empty(3), np.empty(3)
     written = 0
     for s in range(first_step, first_step + steps):
         t = s * dt
-        derivative(effects, t, y, schedule, chain, force, k1, su, sv)
+        times[0], times[1], times[2] = t, t + 0.5 * dt, t + dt
+        drive_times(schedule, times, tip_u, tip_v)
+        derivative_at_tip(effects, tip_u[0], tip_v[0], y, chain, force, k1, su, sv)
         for i in range(n2):
             tmp[i] = y[i] + 0.5 * dt * k1[i]
-        derivative(effects, t + 0.5 * dt, tmp, schedule, chain, force, k2, su, sv)
+        derivative_at_tip(effects, tip_u[1], tip_v[1], tmp, chain, force, k2, su, sv)
         for i in range(n2):
             tmp[i] = y[i] + 0.5 * dt * k2[i]
-        derivative(effects, t + 0.5 * dt, tmp, schedule, chain, force, k3, su, sv)
+        derivative_at_tip(effects, tip_u[1], tip_v[1], tmp, chain, force, k3, su, sv)
         for i in range(n2):
             tmp[i] = y[i] + dt * k3[i]
-        # The tip at t + dt serves the last stage and the plastic history.
-        end_u, end_v = drive_at(t + dt, schedule)
-        derivative_at_tip(effects, end_u, end_v, tmp, chain, force, k4, su, sv)
+        derivative_at_tip(effects, tip_u[2], tip_v[2], tmp, chain, force, k4, su, sv)
         for i in range(n2):
             y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
         if effects & PLASTICITY:
-            record_plastic_history(effects, end_u, y, chain)
+            record_plastic_history(effects, tip_u[2], y, chain)
         if (s + 1) % every == 0:
             for i in range(n2):
                 out[written, i] = y[i]
@@ -68,6 +71,8 @@ def rk4_kernel(effects: int) -> Callable:
 
 class RK4Integration(GeneralIntegration):
     """Classic 4th-order Runge-Kutta at the solver's fixed step."""
+
+    EVALUATIONS_PER_STEP = 4
 
     def states(self, first: int, count: int) -> np.ndarray:
         out = self.y_out[first : first + count]

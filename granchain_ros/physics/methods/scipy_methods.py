@@ -24,10 +24,10 @@ class ScipyIntegration(GeneralIntegration):
 
         super().__init__(scene, solver, grid, initial_velocity)
         rhs = scipy_rhs(self.schedule, self.chain, self.effects)
-        self.evaluations = 0
+        self.calls = 0
 
         def counted(t: float, y: np.ndarray) -> np.ndarray:
-            self.evaluations += 1
+            self.calls += 1
             return rhs(t, y)
 
         t_end = (grid.samples - 1) * grid.output_interval
@@ -63,7 +63,7 @@ class ScipyIntegration(GeneralIntegration):
             elif self.effects.plasticity:
                 self._record_plastic_history(t_before, y_before)
         out[done - first :] = np.nan  # rows it could not reach
-        self.steps = self.evaluations  # scipy reports no step count; evaluations are its work measure
+        self.steps = self.calls  # scipy reports no step count; evaluations are its work measure
         return out
 
     def _record_plastic_history(self, t_before: float, y_before: np.ndarray) -> None:

@@ -56,7 +56,7 @@ class Samples(NamedTuple):
     horn_v: np.ndarray
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, inv_m, dt, plastic, holder):  # noqa: ANN001, ANN201
     """Velocity-Verlet steps of the state (u, v, a, force), in place, to the tip at horn_u[s], horn_v[s], s = lo..hi-1.
 
