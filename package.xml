@@ -15,7 +15,7 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
-  <!-- used but not imported: session files carry std_msgs/msg/Header.msg (io/mcap_session.py reads it) -->
+  <!-- used but not imported: session files carry std_msgs/msg/Header.msg (io/sessions/schemas.py reads it) -->
   <exec_depend>std_msgs</exec_depend>
   <!-- used but not imported: launch/*.launch.yaml run under `ros2 launch` on a full ROS install -->
   <exec_depend>ros2launch</exec_depend>

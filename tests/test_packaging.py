@@ -15,7 +15,7 @@ REPO = Path(__file__).resolve().parent.parent
 SOURCE = REPO / "granchain_ros"
 #: ROS packages granchain_ros uses without importing them, and why (package.xml says the same).
 USED_NOT_IMPORTED = {
-    "std_msgs": "session files carry std_msgs/msg/Header.msg, read by io/mcap_session.py",
+    "std_msgs": "session files carry std_msgs/msg/Header.msg, read by io/sessions/schemas.py",
     "ros2launch": "launch/*.launch.yaml run under `ros2 launch` on a full ROS install",
 }
 

@@ -24,7 +24,7 @@ def run(args: argparse.Namespace) -> int:
         if args.source.endswith(".mcap") or os.path.isdir(args.source):  # a session file or a bag folder
             import sys
 
-            from ..io.mcap_session import Skipped
+            from ..io.sessions.reader import Skipped
             from ..nodes.visualiser import session_data
 
             skipped = Skipped()

@@ -12,7 +12,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..io.mcap_session import inspect_session
+    from ..io.sessions.inspection import inspect_session
 
     for line in inspect_session(args.session, sizes=True).lines():
         print(line)

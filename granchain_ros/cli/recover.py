@@ -13,7 +13,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..io.mcap_session import recover
+    from ..io.sessions.recovery import recover
 
     for line in recover(args.source, args.target).lines():
         print(line)

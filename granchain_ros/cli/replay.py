@@ -33,7 +33,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from rclpy.parameter import Parameter
 
-    from ..io.mcap_session import inspect_session, reserved_recording
+    from ..io.sessions.bags import reserved_recording
+    from ..io.sessions.inspection import inspect_session
     from ..nodes.graph import play_source, rig_arguments
     from ..nodes.sources import ReplayNode
 

@@ -99,7 +99,7 @@ def _rerun_file(args: argparse.Namespace) -> Iterator[None]:
 
 def _run(args: argparse.Namespace, signals: Interrupts) -> int:
     from ..analysis.spectrum import locking_order
-    from ..io.mcap_session import reserved_recording
+    from ..io.sessions.bags import reserved_recording
     from ..nodes.graph import run_graph
     from ..physics import load_scene
 
@@ -175,7 +175,7 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
         print("  samples missing (NaN)            "
               f"{', '.join(f'{c} {n}' for c, n in result.missing_samples.items())}")  # fmt: skip
     if args.record:
-        from ..io.mcap_session import inspect_session
+        from ..io.sessions.inspection import inspect_session
 
         recorded = inspect_session(args.record)
         counts = sum(c for _, c in recorded.topics.values())

@@ -19,7 +19,7 @@ def run(args: argparse.Namespace) -> int:
     import sys
 
     from ..base.outputs import atomic_path
-    from ..io.mcap_session import Skipped
+    from ..io.sessions.reader import Skipped
     from ..nodes.visualiser import view_session
 
     skipped = Skipped()

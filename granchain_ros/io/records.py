@@ -21,7 +21,9 @@ import numpy as np
 from ..base.errors import FileError
 from ..physics.measured import SampledDrive
 from ..physics.scene import Scene
-from .mcap_session import inspect_session, iter_session_messages, session_files
+from .sessions.bags import session_files
+from .sessions.inspection import inspect_session
+from .sessions.reader import iter_session_messages
 from .vibrometer_files import read_export
 
 CHANNELS = ("input", "output")

@@ -28,7 +28,9 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 
 from ..base.errors import InputError, ParameterError
-from ..io.mcap_session import COMPRESSIONS, SessionWriter, qos_dict
+from ..io import COMPRESSIONS
+from ..io.sessions.schemas import qos_dict
+from ..io.sessions.writer import SessionWriter
 from .chain import DECIMATED_STATE_TOPIC, STATE_TOPIC
 from .common import (
     CLOCK_TOPIC,

@@ -27,7 +27,8 @@ from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
 from ..base.errors import ParameterError, SceneError
-from ..io.mcap_session import Skipped, inspect_session, iter_session_messages
+from ..io.sessions.inspection import inspect_session
+from ..io.sessions.reader import Skipped, iter_session_messages
 from ..io.vibrometer_files import read_export
 from .common import CLOCK_TOPIC, OK, WARN, GranchainNode, clock_qos, spin_node, stream_qos
 from .convert import stamp, to_field

@@ -152,11 +152,12 @@ def _session_messages(path: str, skipped: Any = None) -> Any:
     """(viewed topic, message) of a session, in log-time order; the session's namespace taken off the names.
 
     Messages that do not decode (garbled CDR, a channel without a schema or not in CDR) are
-    counted per topic in `skipped` (an `io.mcap_session.Skipped`) and left out, never shown.
+    counted per topic in `skipped` (an `io.sessions.reader.Skipped`) and left out, never shown.
     """
     from rclpy.serialization import deserialize_message
 
-    from ..io.mcap_session import Skipped, inspect_session, iter_session_messages
+    from ..io.sessions.inspection import inspect_session
+    from ..io.sessions.reader import Skipped, iter_session_messages
     from .sources import replayed_name
 
     skipped = skipped if skipped is not None else Skipped()
@@ -185,7 +186,7 @@ def _session_messages(path: str, skipped: Any = None) -> Any:
 
 def _session_scene(path: str) -> Any:
     """The scene stored in a session file (None when it holds none)."""
-    from ..io.mcap_session import inspect_session
+    from ..io.sessions.inspection import inspect_session
     from ..physics.scene import scene_from_dict, yaml_load
 
     stored = inspect_session(path, strict=False).scene
@@ -195,10 +196,10 @@ def _session_scene(path: str) -> Any:
 def view_session(path: str, out: str, exaggeration: float = DEFAULT_EXAGGERATION, skipped: Any = None) -> RunViews:
     """Turn a recorded (or replayed) session into the visualiser's views in `out` (.rrd), through `log_message`.
 
-    `skipped` (an `io.mcap_session.Skipped`) counts the messages left out because they do not decode.
+    `skipped` (an `io.sessions.reader.Skipped`) counts the messages left out because they do not decode.
     """
     from ..base.errors import FileError
-    from ..io.mcap_session import Skipped
+    from ..io.sessions.reader import Skipped
 
     skipped = skipped if skipped is not None else Skipped()
     scene = _session_scene(path)
@@ -220,7 +221,7 @@ def view_session(path: str, out: str, exaggeration: float = DEFAULT_EXAGGERATION
 def session_data(path: str, skipped: Any = None) -> Any:
     """The figures' `RunData` from a session: its vibrometer channels and chain states.
 
-    `skipped` (an `io.mcap_session.Skipped`) counts the messages left out because they do not decode.
+    `skipped` (an `io.sessions.reader.Skipped`) counts the messages left out because they do not decode.
     """
     import numpy as np
 

@@ -607,7 +607,7 @@ def test_two_private_ingests_recording_at_once_do_not_mix(tmp_path):
         assert proc.returncode == 0, stderr
     from rclpy.serialization import deserialize_message
 
-    from granchain_ros.io.mcap_session import iter_session_messages
+    from granchain_ros.io.sessions.reader import iter_session_messages
     from granchain_ros.nodes.convert import from_field
 
     for name, value in (("a", 1.0), ("b", -1.0)):

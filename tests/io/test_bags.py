@@ -22,7 +22,9 @@ from rosbags.rosbag2 import Writer as BagWriter
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from runs import start_run
 
-from granchain_ros.io.mcap_session import inspect_session, iter_session_messages, type_hash
+from granchain_ros.io.sessions.inspection import inspect_session
+from granchain_ros.io.sessions.reader import iter_session_messages
+from granchain_ros.io.sessions.schemas import type_hash
 
 SHARE = Path(sys.prefix) / "share"
 

@@ -15,7 +15,8 @@ from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 from runs import start_run
 
-from granchain_ros.io.mcap_session import inspect_session, recover
+from granchain_ros.io.sessions.inspection import inspect_session
+from granchain_ros.io.sessions.recovery import recover
 from granchain_ros.nodes.graph import run_graph
 from granchain_ros.nodes.recorder import GRAPH_TOPICS, KEPT_TOPICS, TWIN_TOPICS
 from granchain_ros.physics import load_scene, simulate
@@ -115,7 +116,7 @@ def test_compressed_recordings_hold_the_same_messages_and_others_read_them(paper
     # rosbags, an independent rosbag2 reader, reads the compressed file too.
     from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-    from granchain_ros.io.mcap_session import schema_text
+    from granchain_ros.io.sessions.schemas import schema_text
 
     store = get_typestore(Stores.ROS2_KILTED)
     for name in ("WaveformBlock", "ChainState", "Spectrum", "DriveSchedule", "ToneBurst"):

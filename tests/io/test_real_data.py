@@ -9,7 +9,7 @@ import pyuff
 from scipy.io import savemat, wavfile
 
 from granchain_ros.cli import main
-from granchain_ros.io.mcap_session import iter_session_messages
+from granchain_ros.io.sessions.reader import iter_session_messages
 from granchain_ros.io.vibrometer_files import ExportError, read_export
 from granchain_ros.nodes.graph import run_graph
 from granchain_ros.physics import load_scene
@@ -177,7 +177,7 @@ def test_a_bad_source_file_loses_nothing_already_recorded(tmp_path, capsys):
     bad.write_text("t,v\n0,1\n1e-7,nan\n")
     assert main(["run", "paper-3", "--source", f"file:{bad}", "--record", str(session)]) == 2
     assert "bad.csv" in capsys.readouterr().err
-    from granchain_ros.io.mcap_session import inspect_session
+    from granchain_ros.io.sessions.inspection import inspect_session
 
     summary = inspect_session(session)  # finished and readable, with the scene it was started for
     assert summary.complete and "paper-3" in summary.scene

@@ -8,15 +8,12 @@ import pytest
 from mcap.writer import CompressionType, Writer
 
 from granchain_ros.cli import main
-from granchain_ros.io.mcap_session import (
-    ScanReport,
-    SessionError,
-    SessionWriter,
-    inspect_session,
-    iter_records,
-    iter_session_messages,
-    recover,
-)
+from granchain_ros.io.sessions.common import SessionError
+from granchain_ros.io.sessions.inspection import inspect_session
+from granchain_ros.io.sessions.reader import iter_session_messages
+from granchain_ros.io.sessions.recovery import recover
+from granchain_ros.io.sessions.scan import ScanReport, iter_records
+from granchain_ros.io.sessions.writer import SessionWriter
 
 MESSAGES = 400
 

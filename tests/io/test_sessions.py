@@ -11,7 +11,9 @@ from mcap_ros2.decoder import DecoderFactory
 from runs import start_run
 
 from granchain_ros.cli import main
-from granchain_ros.io.mcap_session import SessionError, inspect_session, recover
+from granchain_ros.io.sessions.common import SessionError
+from granchain_ros.io.sessions.inspection import inspect_session
+from granchain_ros.io.sessions.recovery import recover
 from granchain_ros.nodes.graph import run_graph
 from granchain_ros.nodes.recorder import KEPT_TOPICS, TWIN_TOPICS
 from granchain_ros.physics import load_scene, simulate

@@ -17,7 +17,7 @@ from mcap.reader import make_reader
 from mcap.writer import CompressionType, Writer
 from mcap_ros2.decoder import DecoderFactory
 
-from granchain_ros.io.mcap_session import inspect_session
+from granchain_ros.io.sessions.inspection import inspect_session
 from granchain_ros.physics import load_scene, simulate
 
 REPO = Path(__file__).resolve().parents[2]

@@ -241,7 +241,7 @@ def _blocks(session, topic):
     from granchain_msgs.msg import WaveformBlock
     from rclpy.serialization import deserialize_message
 
-    from granchain_ros.io.mcap_session import iter_session_messages
+    from granchain_ros.io.sessions.reader import iter_session_messages
 
     msgs = [deserialize_message(d, WaveformBlock) for _, _, _, _, d in iter_session_messages(session, ["/" + topic])]
     msgs.sort(key=lambda m: m.sequence)
