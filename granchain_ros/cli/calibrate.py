@@ -14,7 +14,7 @@ from ..io.records import INSTRUMENTS_METADATA
 from .common import add_dask_arguments, held_outputs, overrides, positive_float
 
 if TYPE_CHECKING:
-    from ..analysis.calibration import Calibration
+    from ..analysis.calibration.result import Calibration
     from ..io.records import Record
     from ..physics.measured import SampledDrive
     from ..physics.scene import Scene
@@ -82,7 +82,9 @@ def _record_and_base(args: argparse.Namespace) -> tuple[Record, Scene]:
 
 
 def _calibrate(args: argparse.Namespace) -> int:
-    from ..analysis.calibration import Data, calibrate, calibration_scene, parse_bounds, steps_per_sample
+    from ..analysis.calibration.data import Data, calibration_scene, steps_per_sample
+    from ..analysis.calibration.fit import calibrate
+    from ..analysis.calibration.keys import parse_bounds
     from ..io.records import drive_of
     from ..physics.measured import evaluable_steps
 
@@ -154,7 +156,7 @@ def _calibrate(args: argparse.Namespace) -> int:
 
 def _dask_evaluator(client: Any) -> Any:
     """The global stage's evaluator on Dask: the points in one task per worker, each a batch-kernel call."""
-    from ..analysis.calibration import local_evaluator
+    from ..analysis.calibration.model import local_evaluator
 
     workers = max(1, len(client.scheduler_info().get("workers", {})))
 
@@ -190,7 +192,7 @@ def calibrated_yaml(result: Calibration, base: Scene, record: Record, args: argp
     import datetime
 
     from .. import __version__
-    from ..analysis.calibration import calibration_scene, steps_per_sample
+    from ..analysis.calibration.data import calibration_scene, steps_per_sample
     from ..base.yaml_input import dump_yaml
     from ..io.records import record_digest
 
@@ -249,7 +251,7 @@ def calibrated_yaml(result: Calibration, base: Scene, record: Record, args: argp
 def _drive_gain(args: argparse.Namespace) -> int:
     import yaml
 
-    from ..analysis.calibration import fit_drive_gain
+    from ..analysis.calibration.drive_gain import fit_drive_gain
 
     record, base = _record_and_base(args)
     info = record.metadata.get(INSTRUMENTS_METADATA)

@@ -676,7 +676,8 @@ def calibrate_benchmark(repeats: int = 1, emit: Emit = print) -> dict:
     accuracy of the measured drive: the closed-form burst against the same burst sampled at
     10 MHz, without and with 1 mm/s rms noise, as the relative L2 of the output.
     """
-    from ..analysis.calibration import Data, calibrate, calibration_scene
+    from ..analysis.calibration.data import Data, calibration_scene
+    from ..analysis.calibration.fit import calibrate
 
     rate, duration, noise = 10.0e6, 300e-6, 1.0e-3
     truth = {"damping": 0.40, "precompression": 0.018}

@@ -10,7 +10,7 @@ import numpy as np
 from .figures import save_figure, subplots
 
 if TYPE_CHECKING:
-    from ..analysis.calibration import Calibration
+    from ..analysis.calibration.result import Calibration
 
 
 def calibration_figures(result: Calibration, out: str | Path) -> list[Path]:

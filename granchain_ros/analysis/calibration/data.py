@@ -1,0 +1,131 @@
+"""The record a fit compares with: `Data` and its channels' noise floors, the first arrival at the output, and the
+scene made to hold the record's sample times (`calibration_scene`)."""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...physics.measured import SampledDrive
+from ...physics.scene import Scene, scene_from_dict
+
+#: Noise floors above which an output sample counts as the first impulse.
+ARRIVAL_FLOORS = 6.0
+
+
+def noise_floor(signal: np.ndarray, sample_rate: float) -> float:
+    """rms [signal's unit] of the white noise on `signal`: the smaller of two estimates, each only ever too high.
+
+    Before the first excursion (pre-trigger samples: the last sphere rests until the first
+    impulse reaches it): the samples before a 16-sample moving average first leaves the starting
+    level by 1.5 x a robust scale of the first 5% (the median absolute deviation of their
+    differences), whose differences have the rms sqrt(2) s. The spectrum above fs/4: with a
+    Hann window w, white noise of variance s^2 has a mean periodogram |X_k|^2 = s^2 sum w^2 in
+    every bin, and a 73 kHz drive holds almost no power in the upper half of the band (the horn
+    tip's channel; the sharp impulses at the output put some there).
+    """
+    x = np.asarray(signal, dtype=float)
+    x = x[np.isfinite(x)]
+    if len(x) < 32:
+        return float("nan")
+    estimates = [_quiet_start_noise(x), _spectral_noise(x, sample_rate)]
+    estimates = [e for e in estimates if math.isfinite(e) and e > 0]
+    return min(estimates) if estimates else float("nan")
+
+
+#: Fewest samples an estimate of the noise floor is made from.
+NOISE_SAMPLES = 32
+
+
+#: Samples of the moving average that finds where a record first leaves its starting level.
+SMOOTHING = 16
+
+
+def _quiet_start_noise(x: np.ndarray) -> float:
+    head = x[: max(NOISE_SAMPLES, len(x) // 20)]
+    d = np.diff(head)
+    scale = 1.4826 * float(np.median(np.abs(d - np.median(d)))) / math.sqrt(2.0)
+    if not scale > 0:
+        return float("nan")
+    smooth = np.convolve(x - float(np.median(head)), np.full(SMOOTHING, 1.0 / SMOOTHING), mode="valid")
+    away = np.flatnonzero(np.abs(smooth) > 1.5 * scale)
+    end = int(away[0]) if len(away) else len(x)  # the average over samples end .. end+15 has left: stop before
+    if end < NOISE_SAMPLES:
+        return float("nan")
+    return float(np.std(np.diff(x[:end]))) / math.sqrt(2.0)
+
+
+def _spectral_noise(x: np.ndarray, sample_rate: float) -> float:
+    w = np.hanning(len(x))
+    spectrum = np.abs(np.fft.rfft((x - x.mean()) * w)) ** 2 / float(w @ w)
+    f = np.fft.rfftfreq(len(x), 1.0 / sample_rate)
+    band = (f >= sample_rate / 4) & (f < sample_rate / 2)
+    return float(math.sqrt(np.mean(spectrum[band]))) if band.any() else float("nan")
+
+
+def first_arrival(output: np.ndarray, noise: float) -> int | None:
+    """Index of the first output sample above `ARRIVAL_FLOORS` noise floors (the first impulse), None if none."""
+    above = np.flatnonzero(np.abs(output) > ARRIVAL_FLOORS * noise)
+    return int(above[0]) if len(above) else None
+
+
+@dataclass
+class Data:
+    """What the model is fitted to, at t_k = k / rate of the scene's clock (k = 0 is the record's first sample)."""
+
+    output: np.ndarray  # m/s, the output channel
+    rate: float  # Hz
+    input: np.ndarray | None = None  # m/s, the input channel (compared only with the model drive)
+    output_noise: float = float("nan")  # m/s rms
+    input_noise: float = float("nan")  # m/s rms
+
+    def __post_init__(self) -> None:
+        if math.isnan(self.output_noise):
+            self.output_noise = noise_floor(self.output, self.rate)
+        if self.input is not None and math.isnan(self.input_noise):
+            self.input_noise = noise_floor(self.input, self.rate)
+
+
+def calibration_scene(base: Scene, rate: float, duration: float, drive: SampledDrive | None = None,
+                      every: int | None = None) -> Scene:  # fmt: skip
+    """`base` made to hold the data's sample times: verlet with a step dt dividing 1 / rate [Hz], over `duration` [s].
+
+    The output interval is 1 / rate (or `every` steps, which must divide the steps per sample);
+    with `drive` (the record's input channel) the drive is that measured one: horn_resonance
+    and its keys go. The vibrometer's effects (base keys that never touch the chain) go too: the
+    fit compares the chain's own velocity.
+    """
+    data = copy.deepcopy(dict(base.raw))
+    dt = base.default_solver.dt
+    per_sample = 1.0 / (rate * dt)
+    steps = round(per_sample)
+    if abs(per_sample - steps) > 1e-9 * per_sample:  # the step is shortened to divide the sample interval
+        steps = math.ceil(per_sample)
+        dt = 1.0 / (rate * steps)
+    if every is not None and steps % every:
+        raise ValueError(f"output.every = {every} does not divide the {steps} steps per data sample")
+    data["solver"] = {"method": "verlet", "dt": dt}
+    data["output"] = {"every": every or steps}
+    data["duration"] = duration
+    effects = [e for e in data.get("effects", []) if not e.startswith("vibrometer_")]
+    data.pop("vibrometer", None)
+    if drive is not None:
+        effects = [e for e in effects if e != "horn_resonance"]
+        horn = data["horn"]
+        horn.pop("q_factor", None)
+        horn.pop("resonance_frequency", None)
+        section = {"measured": drive.source, "frequency": base.drive.frequency}
+        if base.measured is not None and base.measured.sensitivity is not None:
+            section["sensitivity"] = base.measured.sensitivity
+        horn["drive"] = section
+    data["effects"] = effects
+    scene = scene_from_dict(data)
+    return scene.with_samples(drive) if drive is not None else scene
+
+
+def steps_per_sample(scene: Scene, rate: float) -> int:
+    """Integration steps between two data samples at `rate` [Hz] (a whole number, as `calibration_scene` makes it)."""
+    return int(round(1.0 / (rate * scene.default_solver.dt)))
