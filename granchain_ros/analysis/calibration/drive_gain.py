@@ -44,7 +44,7 @@ def fit_drive_gain(scene: Scene, times: np.ndarray, tip_velocity: np.ndarray, bu
     its Q and resonance, `drive.Horn`), at the record's times [s]. sigma^2 = s^2 / sum u^2
     with s^2 the residual variance.
     """
-    from ..physics.drive import Horn, ToneBurst
+    from ...physics.drive import Horn, ToneBurst
 
     t = np.asarray(times, dtype=float)
     v = np.asarray(tip_velocity, dtype=float)
