@@ -20,13 +20,9 @@ import pytest
 import yaml
 
 from granchain_ros.base.errors import LaunchFileError, OptionError
-from granchain_ros.cli.launch import (
-    FORMAT_KEYS,
-    SUPPORTED_KEYS,
-    load_launch_file,
-    node_command,
-    parse_launch_arguments,
-)
+from granchain_ros.cli.launch.description import FORMAT_KEYS, SUPPORTED_KEYS
+from granchain_ros.cli.launch.executables import node_command
+from granchain_ros.cli.launch.reader import load_launch_file, parse_launch_arguments
 
 REPO = Path(__file__).resolve().parents[2]
 LAUNCH = REPO / "launch"
