@@ -1,81 +1,108 @@
-"""`granchain bench {throughput,pipeline,accuracy,effects,stress,sweep}`: ratios measured side by side.
+"""`granchain bench {throughput,pipeline,accuracy,effects,stress,calibrate,sweep}`: ratios measured side by side.
 
 Each writes Markdown to the terminal; with `--markdown FILE` it also rewrites its own block of
 FILE (`<!-- begin: granchain bench KIND -->` ... `<!-- end: ... -->`), stamped with the
 command, the machine and the date, so the tables in docs/ are regenerated, never edited.
+Each benchmark is a module of studies/benchmarks/ and one entry of `BENCHMARKS` below.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib
 from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
 
 from .common import held_outputs, positive_float, positive_int
+
+Emit = Callable[[str], None]
+
+
+def _module(name: str) -> Any:  # noqa: ANN401 - the benchmark's module, imported when it runs (numba and all)
+    return importlib.import_module(f"granchain_ros.studies.benchmarks.{name}")
+
+
+def _scene(default: str | None = "paper-6") -> Callable[[argparse.ArgumentParser], None]:
+    """The scene argument: optional with `default`, required when None."""
+
+    def add(q: argparse.ArgumentParser) -> None:
+        if default is None:
+            q.add_argument("scene", help="scene (built-in name or YAML file)")
+        else:
+            q.add_argument("scene", nargs="?", default=default, help=f"scene (default {default})")
+
+    return add
+
+
+def _throughput_arguments(q: argparse.ArgumentParser) -> None:
+    q.add_argument("--sizes", type=positive_int, nargs="+", default=[10, 100, 200, 1000], help="chain lengths")
+
+
+def _pipeline_arguments(q: argparse.ArgumentParser) -> None:
+    _scene()(q)
+    q.add_argument("--duration", type=positive_float, metavar="T", help="simulated time [s]")
+
+
+def _accuracy_arguments(q: argparse.ArgumentParser) -> None:
+    _scene(None)(q)
+    q.add_argument("--duration", type=positive_float, metavar="T", help="simulated time [s] (default: the scene's)")
+    q.add_argument("--methods", nargs="+", help="integrators (default: all)")
+    q.add_argument("--out", default=".", metavar="DIR", help="folder for the work-precision figure")
+
+
+def _stress_arguments(q: argparse.ArgumentParser) -> None:
+    q.add_argument("--hard", action="store_true", help="include the long cases")
+
+
+@dataclass(frozen=True)
+class Benchmark:
+    """One `granchain bench NAME`: its help, its own arguments, and what it runs (`measure(args, emit)`)."""
+
+    name: str
+    help: str
+    arguments: Callable[[argparse.ArgumentParser], None] | None
+    repeats: int | None  # the --repeats default; None: the benchmark takes no --repeats
+    measure: Callable[[argparse.Namespace, Emit], object]
+    block: Callable[[argparse.Namespace], str] | None = None  # its --markdown block (default: granchain bench NAME)
+
+
+#: The benchmarks, in the order `granchain bench --help` lists them. A new one: a module of
+#: studies/benchmarks/ and one entry here.
+BENCHMARKS: tuple[Benchmark, ...] = (
+    Benchmark("throughput", "ns per sphere-step of the chain kernel against a plain scalar loop",
+              _throughput_arguments, 5,
+              lambda a, emit: _module("throughput").throughput(sizes=a.sizes, repeats=a.repeats, emit=emit)),
+    Benchmark("pipeline", "granchain run (the node graph) against granchain simulate, and --rerun",
+              _pipeline_arguments, 3,
+              lambda a, emit: _module("pipeline").pipeline(a.scene, a.repeats, a.duration, emit=emit)),
+    Benchmark("accuracy", "work-precision of every integrator against the reference", _accuracy_arguments, 3,
+              lambda a, emit: _module("accuracy").accuracy(a.scene, methods=a.methods, out_dir=a.out,
+                                                           repeats=a.repeats, window=a.duration, emit=emit),
+              block=lambda a: f"granchain bench accuracy {a.scene}"),
+    Benchmark("effects", "ns per step of the Verlet kernel for each effect set", _scene(), 5,
+              lambda a, emit: _module("effects").effects(a.scene, repeats=a.repeats, emit=emit)),
+    Benchmark("stress", "the stress suite's hard cases for every integrator", _stress_arguments, None,
+              lambda a, emit: _module("stress").stress(hard=a.hard, emit=emit)),
+    Benchmark("calibrate", "granchain calibrate on a synthetic 6-sphere session; the measured drive's accuracy",
+              None, 1, lambda a, emit: _module("calibrate").calibrate_benchmark(repeats=a.repeats, emit=emit)),
+    Benchmark("sweep", "scenes per second: the batch kernel against one scene at a time", _scene(), 3,
+              lambda a, emit: _module("sweep").sweep_throughput(a.scene, repeats=a.repeats, emit=emit)),
+)  # fmt: skip
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks (ratios measured side by side)")
-    kinds = p.add_subparsers(
-        dest="bench", required=True, metavar="{throughput,pipeline,accuracy,effects,stress,sweep,calibrate}"
-    )
-
-    q = kinds.add_parser("throughput", help="ns per sphere-step of the chain kernel against a plain scalar loop")
-    q.add_argument("--sizes", type=positive_int, nargs="+", default=[10, 100, 200, 1000], help="chain lengths")
-    _common(q, repeats=5)
-    q.set_defaults(func=_run(lambda a, emit: _bench().throughput(sizes=a.sizes, repeats=a.repeats, emit=emit)))
-
-    q = kinds.add_parser("pipeline", help="granchain run (the node graph) against granchain simulate, and --rerun")
-    q.add_argument("scene", nargs="?", default="paper-6", help="scene (default paper-6)")
-    q.add_argument("--duration", type=positive_float, metavar="T", help="simulated time [s]")
-    _common(q, repeats=3)
-    q.set_defaults(func=_run(lambda a, emit: _bench().pipeline(a.scene, a.repeats, a.duration, emit=emit)))
-
-    q = kinds.add_parser("accuracy", help="work-precision of every integrator against the reference")
-    q.add_argument("scene", help="scene (built-in name or YAML file)")
-    q.add_argument("--duration", type=positive_float, metavar="T", help="simulated time [s] (default: the scene's)")
-    q.add_argument("--methods", nargs="+", help="integrators (default: all)")
-    q.add_argument("--out", default=".", metavar="DIR", help="folder for the work-precision figure")
-    _common(q, repeats=3)
-    q.set_defaults(func=_run(lambda a, emit: _bench().accuracy(a.scene, methods=a.methods, out_dir=a.out,
-                                                              repeats=a.repeats, window=a.duration, emit=emit),
-                             block=lambda a: f"granchain bench accuracy {a.scene}"))  # fmt: skip
-
-    q = kinds.add_parser("effects", help="ns per step of the Verlet kernel for each effect set")
-    q.add_argument("scene", nargs="?", default="paper-6", help="scene (default paper-6)")
-    _common(q, repeats=5)
-    q.set_defaults(func=_run(lambda a, emit: _bench().effects(a.scene, repeats=a.repeats, emit=emit)))
-
-    q = kinds.add_parser("stress", help="the stress suite's hard cases for every integrator")
-    q.add_argument("--hard", action="store_true", help="include the long cases")
-    q.add_argument("--markdown", metavar="FILE.md", help="also write the table into FILE's block")
-    q.set_defaults(func=_run(_stress))
-
-    q = kinds.add_parser("calibrate", help="granchain calibrate on a synthetic 6-sphere session; the measured "
-                         "drive's accuracy")  # fmt: skip
-    _common(q, repeats=1)
-    q.set_defaults(func=_run(lambda a, emit: _bench().calibrate_benchmark(repeats=a.repeats, emit=emit)))
-
-    q = kinds.add_parser("sweep", help="scenes per second: the batch kernel against one scene at a time")
-    q.add_argument("scene", nargs="?", default="paper-6", help="scene (default paper-6)")
-    _common(q, repeats=3)
-    q.set_defaults(func=_run(lambda a, emit: _bench().sweep_throughput(a.scene, repeats=a.repeats, emit=emit)))
-
-
-def _common(p: argparse.ArgumentParser, repeats: int) -> None:
-    p.add_argument("--repeats", type=positive_int, default=repeats, help="timed repeats (the minimum is reported)")
-    p.add_argument("--markdown", metavar="FILE.md", help="also write the table into FILE's block")
-
-
-def _bench():  # noqa: ANN202 - the module, imported when a benchmark runs
-    from ..studies import bench
-
-    return bench
-
-
-def _stress(args: argparse.Namespace, emit: Callable[[str], None]) -> None:
-    from ..studies.stress import table
-
-    table(hard=args.hard, emit=emit)
+    kinds = p.add_subparsers(dest="bench", required=True, metavar="{" + ",".join(b.name for b in BENCHMARKS) + "}")
+    for b in BENCHMARKS:
+        q = kinds.add_parser(b.name, help=b.help)
+        if b.arguments:
+            b.arguments(q)
+        if b.repeats is not None:
+            q.add_argument("--repeats", type=positive_int, default=b.repeats,
+                           help="timed repeats (the minimum is reported)")  # fmt: skip
+        q.add_argument("--markdown", metavar="FILE.md", help="also write the table into FILE's block")
+        q.set_defaults(func=_run(b.measure, b.block))
 
 
 def _run(

@@ -125,7 +125,7 @@ def test_the_numpy_right_hand_side_of_the_benchmark_is_the_same_physics():
     open and closed contacts, during the burst and in the ring-down, with and without the effects."""
     from granchain_ros.physics.methods.base import GeneralIntegration
     from granchain_ros.physics.model import scipy_rhs
-    from granchain_ros.studies.bench import numpy_rhs
+    from granchain_ros.studies.benchmarks.accuracy import numpy_rhs
 
     rng = np.random.default_rng(7)
     for overrides in ({}, {"effects": [], "damping": None, "precompression": None, "horn.q_factor": None}):

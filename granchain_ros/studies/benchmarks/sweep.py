@@ -1,0 +1,109 @@
+"""`granchain bench sweep`: scenes per second, the batch kernel against one scene at a time."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from ...physics import load_scene, simulate
+from ...physics.contact import chain_constants
+from ...physics.scene import Scene
+from ...physics.simulate import horn_steps
+from .common import Emit, ratio_of, reference_loop, timed_rounds
+
+#: Batch against one scene at a time per core, and the batch kernel against the plain loop (issue 16's goals).
+BATCH_GOAL = 5.0
+BATCH_PLAIN_GOAL = 1.3
+
+
+def _plain_loop(scenes: list[Scene]) -> Callable[[], None]:
+    """`reference_loop` over each of `scenes`, its inputs made here, outside its timing (as in `throughput`)."""
+    loops = []
+    for scene in scenes:
+        c, grid = chain_constants(scene), scene.time_grid()
+        hu, hv = horn_steps(scene.horn().tip_motion, grid.dt, 1, grid.steps)
+        loops.append((scene.spheres, hu, hv, c, grid.dt))
+
+    def plain_loop() -> None:
+        for n, hu, hv, c, dt in loops:
+            z = np.zeros(n)
+            reference_loop(z.copy(), z.copy(), z.copy(), np.zeros(n + 1), hu, hv, c.stiffness, c.static_overlap,
+                           c.damping, 1.0 / c.mass, dt)  # fmt: skip
+
+    return plain_loop
+
+
+def sweep_throughput(
+    scene_name: str = "paper-6", count: int = 16, duration: float = 200e-6, repeats: int = 3, emit: Emit = print
+) -> dict:
+    """Scenes per second of a sweep's work (integrate + metrics) one scene at a time (`simulate`) against
+    the batch kernel, in one numba call, on one thread and on every thread; then the batch kernel's
+    integration alone against the plain loop on the same scenes. All timed in turn in this run."""
+    import numba
+
+    from ...analysis.metrics import run_metrics
+    from ...physics.batch import simulate_batch
+
+    amplitudes = np.geomspace(0.3e-6, 2.0e-6, count)
+    scenes = [
+        load_scene(scene_name, {"duration": duration, "horn.drive.amplitude": float(a), "chain.spheres": 3 + i % 8})
+        for i, a in enumerate(amplitudes)
+    ]
+    threads = numba.config.NUMBA_NUM_THREADS
+    batches = {}
+
+    def one_at_a_time() -> None:
+        for scene in scenes:
+            r = simulate(scene)
+            run_metrics(scene, scene.output_rate, r.horn_v, r.v[:, 0], r.output)
+
+    def batch(n_threads: int) -> Callable[[], None]:
+        def run() -> None:
+            numba.set_num_threads(n_threads)
+            batches[n_threads] = simulate_batch(scenes)
+            for scene, r in zip(scenes, batches[n_threads], strict=True):
+                run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+
+        return run
+
+    def integrate_only() -> None:
+        numba.set_num_threads(1)
+        simulate_batch(scenes)
+
+    def metrics_only() -> None:
+        for scene, r in zip(scenes, batches[1], strict=True):
+            run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+
+    plain_loop = _plain_loop(scenes)
+    paths = {"one at a time (`simulate` + metrics)": one_at_a_time, "batch kernel + metrics, 1 thread": batch(1),
+             f"batch kernel + metrics, {threads} threads": batch(threads)}  # fmt: skip
+    times = timed_rounds(paths, repeats)
+    parts = timed_rounds({"batch": integrate_only, "plain": plain_loop, "metrics": metrics_only}, repeats)
+    numba.set_num_threads(threads)
+    base = "one at a time (`simulate` + metrics)"
+    sphere_steps = sum(s.time_grid().steps * s.spheres for s in scenes)
+    emit(f"{count} scenes of {scene_name} (3-10 spheres, {duration * 1e6:.0f} us each, {sphere_steps:.3g} sphere-steps "
+         f"in all), timed in turn, {repeats} rounds after a warm-up: minimum times; in brackets the lowest and "
+         "highest ratio of a single round.")  # fmt: skip
+    emit("")
+    emit("| path | scenes/s | x one at a time |")
+    emit("|---|---|---|")
+    rows = {}
+    for label in paths:
+        ratio = ratio_of(times, base, label)
+        rows[label] = count / float(times[label].min())
+        emit(f"| {label} | {rows[label]:.1f} | {ratio[0]:.2f} ({ratio[1]:.2f}-{ratio[2]:.2f}) |")
+    per = 1e9 / sphere_steps
+    ratio = ratio_of(parts, "batch", "plain")
+    emit("")
+    emit(
+        f"- the batch kernel's integration alone, 1 thread: {parts['batch'].min() * per:.2f} ns per sphere-step "
+        f"(the drive evaluated inside), the plain loop on the same scenes {parts['plain'].min() * per:.2f} "
+        f"(tip arrays made beforehand): {ratio[0]:.2f}x ({ratio[1]:.2f}-{ratio[2]:.2f}; goal <= {BATCH_PLAIN_GOAL:g})"
+    )
+    emit(f"- the metrics alone: {parts['metrics'].min() / count * 1e3:.2f} ms per scene, "
+         f"{parts['metrics'].min() / times[base].min() * 100:.0f}% of one at a time (goal for the batch, 1 thread: "
+         f">= {BATCH_GOAL:g}x one at a time)")  # fmt: skip
+    rows["batch_over_plain"] = ratio
+    return rows
