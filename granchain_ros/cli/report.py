@@ -48,7 +48,9 @@ def _checked(args: argparse.Namespace) -> Iterator[None]:
 
 
 def paper(args: argparse.Namespace) -> int:
-    from ..studies.report import EFFECT_SETS, FULL_GRID, SMALL_GRID, paper_report, quick_effect_sets
+    from ..studies.report.effect_sets import EFFECT_SETS, quick_effect_sets
+    from ..studies.report.regime import FULL_GRID, SMALL_GRID
+    from ..studies.report.writer import paper_report
 
     with _checked(args):
         path = paper_report(args.out, workers=args.workers, scheduler=args.scheduler, progress=rows_bar("regime map"),
@@ -60,7 +62,9 @@ def paper(args: argparse.Namespace) -> int:
 
 
 def regime_map(args: argparse.Namespace) -> int:
-    from ..studies.report import FULL_GRID, SMALL_GRID, regime_map, regime_summary, regime_table
+    from ..studies.report.markdown import regime_summary, regime_table
+    from ..studies.report.regime import FULL_GRID, SMALL_GRID
+    from ..studies.report.writer import regime_map
 
     with _checked(args):
         result = regime_map(args.out, workers=args.workers, scheduler=args.scheduler, progress=rows_bar("regime map"),

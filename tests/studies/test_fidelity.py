@@ -16,8 +16,11 @@ from granchain_ros.analysis.periodicity import (
     sustained_order,
 )
 from granchain_ros.physics import EFFECTS, load_scene, simulate
-from granchain_ros.studies import report
-from granchain_ros.studies.report import EFFECT_SETS, PAPER, EffectSet, drive_for_peak, paper_drive, paper_peak_velocity
+from granchain_ros.studies.report import drive_search
+from granchain_ros.studies.report.drive_search import PEAK_TOLERANCE, SCAN_POINTS, drive_for_peak
+from granchain_ros.studies.report.effect_sets import EFFECT_SETS, PAPER_EFFECTS, EffectSet
+from granchain_ros.studies.report.paper import PAPER, paper_peak_velocity
+from granchain_ros.studies.report.paper_drive import paper_drive, yield_excess
 
 F = 73e3  # Hz
 RATE = 100e6  # Hz, the built-in scenes' output rate
@@ -39,12 +42,12 @@ def test_root_finder_lands_on_the_target_peak() -> None:
     target = 0.287
     search = drive_for_peak(scene, target)
     assert search.converged and search.note == ""
-    assert abs(search.error) <= report.PEAK_TOLERANCE
+    assert abs(search.error) <= PEAK_TOLERANCE
     assert 0.05e-6 < search.amplitude < 1.4e-6  # below the built-in drive, where sphere 1 peaks at 0.82 m/s
     # Checked independently: simulate (not the batch kernel) at the amplitude found.
     r = simulate(scene.replaced({"horn.drive.amplitude": search.amplitude}))
-    assert abs(float(np.max(r.v[:, 0])) - target) <= report.PEAK_TOLERANCE * target
-    assert search.evaluations <= report.SCAN_POINTS + 30
+    assert abs(float(np.max(r.v[:, 0])) - target) <= PEAK_TOLERANCE * target
+    assert search.evaluations <= SCAN_POINTS + 30
 
 
 def test_root_finder_reports_a_jump_and_an_unreachable_target(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -52,7 +55,7 @@ def test_root_finder_reports_a_jump_and_an_unreachable_target(monkeypatch: pytes
     def peaks(scenes):  # noqa: ANN001, ANN202
         return [0.1 + 0.1 * s.drive.amplitude / 1e-6 if s.drive.amplitude < 1e-6 else 0.5 for s in scenes]
 
-    monkeypatch.setattr(report, "first_sphere_peaks", peaks)
+    monkeypatch.setattr(drive_search, "first_sphere_peaks", peaks)
     search = drive_for_peak(load_scene("paper-3"), 0.3)
     assert not search.converged and "jumps across the target at 1 um" in search.note
     assert search.amplitude == pytest.approx(1e-6, rel=1e-4) and search.crossings == 1
@@ -127,7 +130,7 @@ def test_effect_sets_are_data_and_wait_for_their_effects() -> None:
         if not s.awaits():
             for n in PAPER:
                 load_scene(f"paper-{n}", dict(s.overrides))  # every runnable set is a valid scene
-    waiting = EffectSet("+ a future effect", {"effects": [*report.PAPER_EFFECTS, "no_such_effect"]})
+    waiting = EffectSet("+ a future effect", {"effects": [*PAPER_EFFECTS, "no_such_effect"]})
     study = paper_drive([waiting])
     assert study.results == []
     assert study.skipped == ["+ a future effect: awaits the effect no_such_effect (not in physics.scene.EFFECTS yet)"]
@@ -142,7 +145,7 @@ def test_builtin_descriptions_state_their_yield_excess() -> None:
 
     for name in ("paper-3", "paper-6", "paper-10"):
         scene = load_scene(name)
-        found = report.yield_excess(simulate(scene).warnings)
+        found = yield_excess(simulate(scene).warnings)
         description = scene.raw["description"]
         stated = float(re.search(r"([\d.]+)x between spheres", description).group(1))
         p, onset, _ = found["sphere"]

@@ -11,7 +11,9 @@ import pytest
 from granchain_ros.cli import main
 from granchain_ros.physics import load_scene, simulate
 from granchain_ros.physics.contact import chain_constants, overlaps
-from granchain_ros.studies.report import PAPER, REGIME_AMPLITUDES, SMALL_GRID, quick_effect_sets, subharmonic_windows
+from granchain_ros.studies.report.effect_sets import quick_effect_sets
+from granchain_ros.studies.report.paper import PAPER
+from granchain_ros.studies.report.regime import REGIME_AMPLITUDES, SMALL_GRID, subharmonic_windows
 
 
 @pytest.fixture(scope="module")
