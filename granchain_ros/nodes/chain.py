@@ -21,7 +21,6 @@ from __future__ import annotations
 import math
 import queue
 import threading
-from collections.abc import Mapping
 from typing import Any
 
 from granchain_msgs.msg import ChainState, DriveSchedule, TipMotion
@@ -36,7 +35,7 @@ from ..physics.stability import check_step
 from .common import CLOCK_TOPIC, ERROR, OK, WARN, GranchainNode, clock_qos, reader_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 from .horn import DRIVE_TOPIC, TIP_TOPIC, message_schedule
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, NodeParameters, Others, param
 
 STATE_TOPIC = "chain/state"
 DECIMATED_STATE_TOPIC = "chain/state_decimated"
@@ -97,39 +96,69 @@ def decimated_block(block: Block, every: int, k: int) -> Block | None:
                  block.horn_v[pick], block.first_step + offset * every)  # fmt: skip
 
 
-def _check_overrides(value: list[str], others: Mapping[str, Any]) -> list[str]:
-    if not others["scene_yaml"]:  # (a whole scene wins: the scene_yaml check builds that one)
-        scene_from_parameters(others["scene"], value, "")
+def _check_overrides(value: list[str], others: Others) -> list[str]:
+    if not others.scene_yaml:  # (a whole scene wins: the scene_yaml check builds that one)
+        scene_from_parameters(others.scene, value, "")
     return value
 
 
-def _check_scene_name(value: str, others: Mapping[str, Any]) -> str:
-    if not others["scene_yaml"]:
-        scene_from_parameters(value, others["set"], "")
+def _check_scene_name(value: str, others: Others) -> str:
+    if not others.scene_yaml:
+        scene_from_parameters(value, others.set, "")
     return value
 
 
-def _check_scene_yaml(value: str, others: Mapping[str, Any]) -> str:
+def _check_scene_yaml(value: str, others: Others) -> str:
     if value:
         scene_from_parameters("", [], value)
     else:  # back to scene and set: they must make a scene
-        scene_from_parameters(others["scene"], others["set"], "")
+        scene_from_parameters(others.scene, others.set, "")
     return value
 
 
-#: The chain node's parameters (docs/nodes.md shows them). `set` comes first: the scene's check applies it.
-PARAMETERS = check_table([
-    ParameterSpec("set", list, [], "scene overrides KEY=VALUE, applied to scene", changes=Changes.UNTIL_RUN,
-                  allowed="KEY=VALUE, keys of the scene", check=_check_overrides),
-    ParameterSpec("scene", str, "paper-6", "built-in scene name or scene YAML file", changes=Changes.UNTIL_RUN,
-                  allowed="a scene that loads, solver verlet", check=_check_scene_name),
-    ParameterSpec("scene_yaml", str, "", "a whole scene as YAML text; wins over scene and set when not empty",
-                  changes=Changes.UNTIL_RUN, allowed="a scene that loads, solver verlet", check=_check_scene_yaml),
-    ParameterSpec("block_steps", int, BLOCK_STEPS, "integration steps per block with a described drive (a sampled "
-                  "one: the tip-motion blocks)", "", 1, 10_000_000, changes=Changes.UNTIL_RUN),
-    ParameterSpec("decimated_rate", float, 1.0e6, "most samples per second on chain/state_decimated (every k-th "
-                  "output sample, k whole); 0: not published", "Hz", 0.0, 1.0e12, changes=Changes.UNTIL_RUN),
-])  # fmt: skip
+class ChainParameters(NodeParameters):
+    """The chain node's parameters (docs/nodes.md shows them). `set` comes first: the scene's check applies it."""
+
+    set: list[str] = param(
+        [],
+        "scene overrides KEY=VALUE, applied to scene",
+        changes=Changes.UNTIL_RUN,
+        allowed="KEY=VALUE, keys of the scene",
+        check=_check_overrides,
+    )
+    scene: str = param(
+        "paper-6",
+        "built-in scene name or scene YAML file",
+        changes=Changes.UNTIL_RUN,
+        allowed="a scene that loads, solver verlet",
+        check=_check_scene_name,
+    )
+    scene_yaml: str = param(
+        "",
+        "a whole scene as YAML text; wins over scene and set when not empty",
+        changes=Changes.UNTIL_RUN,
+        allowed="a scene that loads, solver verlet",
+        check=_check_scene_yaml,
+    )
+    block_steps: int = param(
+        BLOCK_STEPS,
+        "integration steps per block with a described drive (a sampled one: the tip-motion blocks)",
+        "",
+        1,
+        10_000_000,
+        changes=Changes.UNTIL_RUN,
+    )
+    decimated_rate: float = param(
+        1.0e6,
+        "most samples per second on chain/state_decimated (every k-th output sample, k whole); 0: not published",
+        "Hz",
+        0.0,
+        1.0e12,
+        changes=Changes.UNTIL_RUN,
+    )
+
+
+PARAMETERS = ChainParameters.table
 
 
 #: Blocks of a described drive the chain computes ahead of those it has published (bounds the memory held).
@@ -151,7 +180,7 @@ class ChainNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("chain", sim_time=False, **kwargs)
-        self.declare_table(PARAMETERS)
+        self.params = self.declare_params(ChainParameters)
         self.scene = self._scene()
         self.stepper = ChainStepper(self.scene)
         self._sequence = 0
@@ -177,7 +206,7 @@ class ChainNode(GranchainNode):
         self._report_ready()
 
     def _scene(self) -> Scene:
-        return scene_from_parameters(self.value("scene"), self.value("set"), self.value("scene_yaml"))
+        return scene_from_parameters(self.params.scene, self.params.set, self.params.scene_yaml)
 
     def _report_ready(self) -> None:
         self.report(OK, f"ready: {self.scene.name}, {self.scene.spheres} spheres, {self.stepper.grid.steps} steps")
@@ -228,7 +257,7 @@ class ChainNode(GranchainNode):
     def _work(self) -> None:
         """The worker: block after block with the newest schedule, each handed to the executor's thread."""
         stepper, schedule = self.stepper, None
-        block_steps, k = self.value("block_steps"), decimation(self.scene, self.value("decimated_rate"))
+        block_steps, k = self.params.block_steps, decimation(self.scene, self.params.decimated_rate)
         while not self._stop.is_set():
             if not self._slots.acquire(timeout=0.1):
                 continue
@@ -292,7 +321,7 @@ class ChainNode(GranchainNode):
             self.report(ERROR, f"integration stopped at step {self.stepper.step}: {exc}")
             self.done = True
             return
-        k = decimation(self.scene, self.value("decimated_rate"))
+        k = decimation(self.scene, self.params.decimated_rate)
         self._publish(self.stepper.step, *self._messages(block, k))
 
     # -- either ----------------------------------------------------------------------------------

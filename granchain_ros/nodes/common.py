@@ -20,7 +20,6 @@ from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import (
     InvalidParameterTypeException,
     InvalidParameterValueException,
-    ParameterUninitializedException,
 )
 from rclpy.executors import ExternalShutdownException
 from rclpy.lifecycle import LifecycleNodeMixin, LifecycleState, TransitionCallbackReturn
@@ -30,7 +29,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from ..base.errors import InputError, ParameterError
 from ..instruments.visa import InstrumentError
-from .parameters import Changes, ParameterSpec, Table
+from .parameters import Changes, NodeParameters, P, ParameterSpec, param
 
 #: Depth of the block streams: flow control keeps far fewer blocks in flight than this.
 STREAM_DEPTH = 16
@@ -112,16 +111,18 @@ class GranchainNode(Node):
     could use: parameter services, type description service, /rosout, /parameter_events
     (`PRIVATE_NODE_OPTIONS`, `unheard`); its parameters and health work as everywhere.
 
-    Subclasses declare their parameters with `declare_table(PARAMETERS)`, a table of
-    `parameters.ParameterSpec`s (docs/nodes.md shows them). rclpy applies each descriptor's
-    range and type first, then `ParameterSpec.validate` runs (open ends, choices, a node's own
-    check). A refused value, from rclpy or from the check, leaves the node running with the old
-    one and sets its health to WARN naming the parameter. A number written as an integer for a
+    Subclasses declare their parameters with `self.params = self.declare_params(XParameters)`, a
+    `parameters.NodeParameters` class (docs/nodes.md shows its table), and read them as `self.params.NAME`.
+    rclpy applies each descriptor's range and type first, then `ParameterSpec.validate` runs (open
+    ends, choices, a node's own check). A refused value, from rclpy or from the check, leaves the
+    node running with the old one and sets its health to WARN naming the parameter. A number written as an integer for a
     float parameter (`-p duration:=1`) is taken as that float.
     """
 
     #: What /diagnostics names as the hardware: the instrument nodes set their instrument's address and identity.
     hardware_id = "granchain"
+    #: The node's parameters (`declare_params`), each a typed attribute.
+    params: NodeParameters
 
     def __init__(self, name: str, sim_time: bool = True, private: bool = False, **kwargs: Any) -> None:
         overrides = list(kwargs.pop("parameter_overrides", []))
@@ -151,15 +152,15 @@ class GranchainNode(Node):
         self.create_timer(1.0, self._publish_health, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     # -- parameters --------------------------------------------------------------------
-    def declare_table(self, table: Table) -> dict[str, Any]:
-        """Declare every parameter of `table` (in its order); return their checked values by name.
+    def declare_params(self, parameters: type[P]) -> P:
+        """Declare every parameter of the `NodeParameters` class (in its table's order); return them bound to this
+        node, each read as a typed attribute (`self.params.q_factor`).
 
         A value refused at start (command line, params file, `parameter_overrides`) raises a
         `ParameterError` naming this node, the parameter, the value and what is allowed.
         """
-        values = {}
-        self._specs.update({spec.name: spec for spec in table})  # a check may look at those declared later
-        for spec in table:
+        self._specs.update({spec.name: spec for spec in parameters.table})  # a check may look at those declared later
+        for spec in parameters.table:
             if spec.name in self._parameter_overrides:  # rclpy takes overrides as given: coerce them first
                 self._parameter_overrides[spec.name] = spec.coerced(self._parameter_overrides[spec.name])
             default = spec.ros_type if spec.type is list and not spec.default else spec.default
@@ -171,15 +172,7 @@ class GranchainNode(Node):
                 # shutdown does not call the subclass's destroy_node on a half-built node.
                 Node.destroy_node(self)
                 raise error from None
-            values[spec.name] = self.value(spec.name)
-        return values
-
-    def value(self, name: str) -> Any:
-        """The current value of parameter `name` (a text list not set reads as [])."""
-        try:
-            return self.get_parameter(name).value
-        except ParameterUninitializedException:
-            return []
+        return parameters(self)
 
     def _values(self, pending: Sequence[Parameter] = ()) -> dict[str, Any]:
         """Every declared parameter's value by name, `pending` ones as they would be; overrides or defaults
@@ -280,9 +273,12 @@ class GranchainNode(Node):
         self._diagnostics.publish(array)
 
 
-#: The managed nodes' `autostart` parameter (in the function generator's and the vibrometer's tables).
-AUTOSTART = ParameterSpec("autostart", bool, True, "configure and activate at start; false: wait for the lifecycle "
-                          "transitions (~/change_state)", changes=Changes.NEVER)  # fmt: skip
+class ManagedParameters(NodeParameters):
+    """The managed nodes' own parameter, last in the function generator's and the vibrometer's tables."""
+
+    autostart: bool = param(True, "configure and activate at start; false: wait for the lifecycle transitions "
+                            "(~/change_state)", changes=Changes.NEVER)  # fmt: skip
+
 
 #: The lifecycle transitions `ManagedNode.drive` takes, by name.
 TRANSITIONS = ("configure", "activate", "deactivate", "cleanup", "shutdown")
@@ -301,6 +297,8 @@ class ManagedNode(LifecycleNodeMixin, GranchainNode):
     configures and activates itself at start, so a plain entry point runs by itself; the
     lifecycle services (`~/change_state`, `~/get_state`, ...) drive it otherwise.
     """
+
+    params: ManagedParameters
 
     def __init__(self, name: str, **kwargs: Any) -> None:
         private = bool(kwargs.get("private", False))
@@ -337,7 +335,7 @@ class ManagedNode(LifecycleNodeMixin, GranchainNode):
 
     def autostart(self) -> None:
         """With `autostart`: configure, then activate (a failure is reported, the node stays up)."""
-        if self.value("autostart") and self.drive("configure") is None:
+        if self.params.autostart and self.drive("configure") is None:
             self.drive("activate")
 
     def drive(self, transition: str) -> str | None:

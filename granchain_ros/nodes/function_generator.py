@@ -27,35 +27,42 @@ from granchain_msgs.srv import FireBurst
 from ..instruments.function_generator import MAX_SCHEDULED_BURSTS, FunctionGenerator, SimulatedFunctionGenerator
 from ..instruments.visa import InstrumentError
 from ..physics.drive import ToneBurst as Burst
-from .common import AUTOSTART, ERROR, OK, WARN, ManagedNode, latched_qos, spin_node
+from .common import ERROR, OK, WARN, ManagedNode, ManagedParameters, latched_qos, spin_node
 from .convert import stamp
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, param
 
 BURST_TOPIC = "function_generator/burst"
 FIRE_SERVICE = "~/fire"
 #: header.frame_id of a burst: the point whose motion it asks for.
 BURST_FRAME = "horn_tip"
 
-#: The function_generator node's parameters (docs/nodes.md shows them).
-PARAMETERS = check_table([
-    ParameterSpec("frequency", float, 73.0e3, "carrier frequency of the burst", "Hz", 0.0, 1.0e9, low_open=True),
-    ParameterSpec("cycles", int, 20, "cycles per burst", "", 1, 10_000_000),
-    ParameterSpec("amplitude", float, 1.0e-6, "tip displacement amplitude the burst asks of the horn", "m",
-                  0.0, 1.0e-3),
-    ParameterSpec("repetition_period", float, 0.0, "time between the bursts of one trigger; 0: one burst", "s",
-                  0.0, 10.0),
-    ParameterSpec("bursts", int, 1, "bursts per trigger (a real generator fires one per trigger)", "",
-                  1, MAX_SCHEDULED_BURSTS),
-    ParameterSpec("fire_at", float, 0.0, "simulated time of the first trigger, fired once active; < 0: wait for "
-                  "the fire service", "s", -1.0, 10.0, changes=Changes.NEVER),
-    ParameterSpec("backend", str, "sim", "sim: the model; visa: also drive a real generator",
-                  choices=("sim", "visa"), changes=Changes.NEVER),
-    ParameterSpec("resource", str, "", "VISA address of the real generator (wins over instrument_yaml's)",
-                  changes=Changes.NEVER),
-    ParameterSpec("instrument_yaml", str, "", "the function_generator section of a lab.yaml, as YAML text",
-                  changes=Changes.NEVER),
-    AUTOSTART,
-])  # fmt: skip
+
+class FunctionGeneratorParameters(ManagedParameters):
+    """The function generator node's parameters (docs/nodes.md shows them)."""
+
+    frequency: float = param(73.0e3, "carrier frequency of the burst", "Hz", 0.0, 1.0e9, low_open=True)
+    cycles: int = param(20, "cycles per burst", "", 1, 10_000_000)
+    amplitude: float = param(1.0e-6, "tip displacement amplitude the burst asks of the horn", "m", 0.0, 1.0e-3)
+    repetition_period: float = param(0.0, "time between the bursts of one trigger; 0: one burst", "s", 0.0, 10.0)
+    bursts: int = param(1, "bursts per trigger (a real generator fires one per trigger)", "", 1, MAX_SCHEDULED_BURSTS)
+    fire_at: float = param(
+        0.0,
+        "simulated time of the first trigger, fired once active; < 0: wait for the fire service",
+        "s",
+        -1.0,
+        10.0,
+        changes=Changes.NEVER,
+    )
+    backend: str = param(
+        "sim", "sim: the model; visa: also drive a real generator", choices=("sim", "visa"), changes=Changes.NEVER
+    )
+    resource: str = param("", "VISA address of the real generator (wins over instrument_yaml's)", changes=Changes.NEVER)
+    instrument_yaml: str = param(
+        "", "the function_generator section of a lab.yaml, as YAML text", changes=Changes.NEVER
+    )
+
+
+PARAMETERS = FunctionGeneratorParameters.table
 
 
 class FunctionGeneratorNode(ManagedNode):
@@ -63,7 +70,7 @@ class FunctionGeneratorNode(ManagedNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("function_generator", **kwargs)
-        self.declare_table(PARAMETERS)
+        self.params = self.declare_params(FunctionGeneratorParameters)
         self._burst_pub = self.create_publisher(ToneBurst, BURST_TOPIC, latched_qos())
         self.create_service(FireBurst, FIRE_SERVICE, self._on_fire)
         self._fired = 0
@@ -80,14 +87,14 @@ class FunctionGeneratorNode(ManagedNode):
     def configure_instrument(self) -> None:
         """Open the generator the parameters name (or the simulated one), check its identity, output at 0 V."""
         self.fault = None
-        if self.value("backend") == "sim":
+        if self.params.backend == "sim":
             generator: FunctionGenerator = SimulatedFunctionGenerator()
             self.hardware_id = f"simulated {generator.identify()}"
         else:
             from ..instruments.lab import generator_from_yaml
             from ..instruments.rig import open_generator
 
-            config = generator_from_yaml(self.value("instrument_yaml"), self.value("resource"))
+            config = generator_from_yaml(self.params.instrument_yaml, self.params.resource)
             self.lab_config = config
             try:
                 generator = open_generator(config)  # *IDN?, checked
@@ -103,7 +110,7 @@ class FunctionGeneratorNode(ManagedNode):
 
     def activate_instrument(self) -> None:
         self.active = True
-        fire_at = self.value("fire_at")
+        fire_at = self.params.fire_at
         if fire_at >= 0.0 and not self._fired_at_start:
             self._fired_at_start = True
             self.fire(fire_at)
@@ -136,8 +143,8 @@ class FunctionGeneratorNode(ManagedNode):
 
     def fire(self, trigger_time: float) -> tuple[bool, str]:
         """Publish a burst schedule whose first trigger is at `trigger_time` [s] (simulated)."""
-        frequency, cycles = self.value("frequency"), self.value("cycles")
-        period, count = self.value("repetition_period"), self.value("bursts")
+        frequency, cycles = self.params.frequency, self.params.cycles
+        period, count = self.params.repetition_period, self.params.bursts
         if count > 1 and period < cycles / frequency:
             message = (
                 f"repetition_period = {period!r}: must be at least the burst length {cycles / frequency:g} s "
@@ -162,7 +169,7 @@ class FunctionGeneratorNode(ManagedNode):
             self.report(WARN, f"refused to fire: {message}")
             return False, message
         try:
-            self.generator.configure(Burst(float(frequency), int(cycles), float(self.value("amplitude"))))
+            self.generator.configure(Burst(float(frequency), int(cycles), float(self.params.amplitude)))
             self.generator.trigger()
         except InstrumentError as exc:
             self._fail(str(exc))
@@ -171,7 +178,7 @@ class FunctionGeneratorNode(ManagedNode):
             burst_index=self._fired,
             frequency=float(frequency),
             cycles=int(cycles),
-            amplitude=float(self.value("amplitude")),
+            amplitude=float(self.params.amplitude),
             repetition_period=float(period),
             bursts=int(count),
         )

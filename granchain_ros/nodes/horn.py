@@ -27,11 +27,12 @@ from rosgraph_msgs.msg import Clock
 
 from ..physics.drive import SCHEDULE_COLUMNS, HornDrive
 from ..physics.drive import ToneBurst as Burst
+from ..physics.scene import EFFECT_DEFAULTS
 from ..physics.simulate import BLOCK_STEPS, tip_motion_block
 from .common import CLOCK_TOPIC, OK, WARN, GranchainNode, clock_qos, latched_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 from .function_generator import BURST_TOPIC
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, NodeParameters, param
 
 TIP_TOPIC = "horn/tip_motion"
 DRIVE_TOPIC = "horn/drive"
@@ -71,25 +72,53 @@ def message_schedule(msg: DriveSchedule) -> np.ndarray:
     return rows
 
 
-#: The horn node's parameters (docs/nodes.md shows them).
-PARAMETERS = check_table([
-    ParameterSpec("resonance", bool, True, "the horn_resonance effect: the horn's resonance shapes the tip motion",
-                  changes=Changes.UNTIL_RUN),
-    ParameterSpec("q_factor", float, 40.0, "quality factor of the resonance", "", 0.5, 1.0e9, low_open=True,
-                  changes=Changes.UNTIL_RUN),
-    ParameterSpec("resonance_frequency", float, 0.0, "resonance frequency; 0: the burst's frequency", "Hz",
-                  0.0, 1.0e9, changes=Changes.UNTIL_RUN),
-    ParameterSpec("publish", str, "description", "description: the drive's schedule on horn/drive, evaluated by the "
-                  "chain; samples: the tip motion at every step on horn/tip_motion", choices=("description", "samples"),
-                  changes=Changes.UNTIL_RUN),
-    ParameterSpec("time_step", float, 1.0e-9, "with samples: the chain's integration step dt", "s", 0.0, 1.0e-3,
-                  low_open=True, changes=Changes.UNTIL_RUN),
-    ParameterSpec("block_steps", int, BLOCK_STEPS, "with samples: integration steps per tip-motion block", "", 1,
-                  10_000_000, changes=Changes.UNTIL_RUN),
-    ParameterSpec("lookahead_blocks", int, 2, "with samples: blocks of simulated time the horn runs ahead of /clock",
-                  "", 1, 32),
-    ParameterSpec("duration", float, 0.0, "with samples: stop after this simulated time; 0: never", "s", 0.0, 10.0),
-])  # fmt: skip
+class HornParameters(NodeParameters):
+    """The horn node's parameters (docs/nodes.md shows them)."""
+
+    resonance: bool = param(
+        True, "the horn_resonance effect: the horn's resonance shapes the tip motion", changes=Changes.UNTIL_RUN
+    )
+    q_factor: float = param(
+        EFFECT_DEFAULTS["horn.q_factor"],  # the scene's, for a scene that lists horn_resonance without a Q
+        "quality factor of the resonance",
+        "",
+        0.5,
+        1.0e9,
+        low_open=True,
+        changes=Changes.UNTIL_RUN,
+    )
+    resonance_frequency: float = param(
+        0.0, "resonance frequency; 0: the burst's frequency", "Hz", 0.0, 1.0e9, changes=Changes.UNTIL_RUN
+    )
+    publish: str = param(
+        "description",
+        "description: the drive's schedule on horn/drive, evaluated by the "
+        "chain; samples: the tip motion at every step on horn/tip_motion",
+        choices=("description", "samples"),
+        changes=Changes.UNTIL_RUN,
+    )
+    time_step: float = param(
+        1.0e-9,
+        "with samples: the chain's integration step dt",
+        "s",
+        0.0,
+        1.0e-3,
+        low_open=True,
+        changes=Changes.UNTIL_RUN,
+    )
+    block_steps: int = param(
+        BLOCK_STEPS,
+        "with samples: integration steps per tip-motion block",
+        "",
+        1,
+        10_000_000,
+        changes=Changes.UNTIL_RUN,
+    )
+    lookahead_blocks: int = param(2, "with samples: blocks of simulated time the horn runs ahead of /clock", "", 1, 32)
+    duration: float = param(0.0, "with samples: stop after this simulated time; 0: never", "s", 0.0, 10.0)
+
+
+PARAMETERS = HornParameters.table
 
 
 class HornNode(GranchainNode):
@@ -97,7 +126,7 @@ class HornNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("horn", **kwargs)
-        self.declare_table(PARAMETERS)
+        self.params = self.declare_params(HornParameters)
         self._drive: HornDrive | None = None
         self._index = 0  # next tip-motion block (samples)
         self._schedules = 0  # drive descriptions published (description)
@@ -111,7 +140,7 @@ class HornNode(GranchainNode):
     @property
     def described(self) -> bool:
         """Whether the drive goes out as a description (else as sampled tip motion)."""
-        return self.value("publish") == "description"
+        return self.params.publish == "description"
 
     def _start_drive(self) -> HornDrive:
         self.begin_run()
@@ -120,13 +149,13 @@ class HornNode(GranchainNode):
             self._drive_pub = self.create_publisher(DriveSchedule, DRIVE_TOPIC, latched_qos())
         else:
             self._tip_pub = self.create_publisher(TipMotion, TIP_TOPIC, stream_qos())
-        if self.value("resonance"):
-            return HornDrive(self.value("q_factor"), self.value("resonance_frequency") or None)
+        if self.params.resonance:
+            return HornDrive(self.params.q_factor, self.params.resonance_frequency or None)
         return HornDrive()
 
     def _produced_until(self) -> float:
         """Simulated time up to which tip motion has been published [s] (samples)."""
-        return self._index * self.value("block_steps") * self.value("time_step")
+        return self._index * self.params.block_steps * self.params.time_step
 
     def _on_burst(self, msg: ToneBurst) -> None:
         if self._drive is None:
@@ -156,10 +185,10 @@ class HornNode(GranchainNode):
             self._produce()
 
     def _publish_description(self, changed_from: float) -> None:
-        resonant = self.value("resonance")
+        resonant = self.params.resonance
         msg = schedule_message(self._drive.schedule(), self._schedules, changed_from,
-                               self.value("q_factor") if resonant else math.inf,
-                               self.value("resonance_frequency") if resonant else 0.0)  # fmt: skip
+                               self.params.q_factor if resonant else math.inf,
+                               self.params.resonance_frequency if resonant else 0.0)  # fmt: skip
         self._drive_pub.publish(msg)
         self._schedules += 1
 
@@ -171,10 +200,10 @@ class HornNode(GranchainNode):
     def _produce(self) -> None:
         if self._drive is None:
             return
-        dt, steps = self.value("time_step"), self.value("block_steps")
-        duration = self.value("duration")
+        dt, steps = self.params.time_step, self.params.block_steps
+        duration = self.params.duration
         last_step = math.ceil(duration / dt - 1e-9) if duration > 0 else None
-        horizon = self._sim_time + self.value("lookahead_blocks") * steps * dt
+        horizon = self._sim_time + self.params.lookahead_blocks * steps * dt
         while self._produced_until() <= horizon:
             if last_step is not None and self._index * steps >= last_step:
                 if self.health[1] != "done":

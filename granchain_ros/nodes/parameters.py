@@ -1,6 +1,12 @@
-"""Node parameters, declared once: one table per node gives its descriptors, its checks and its docs table.
+"""Node parameters, declared once: one class per node gives its typed values, descriptors, checks and docs table.
 
-Each node module holds a `PARAMETERS` table of `ParameterSpec`s. From it come
+Each node module declares its parameters as one `NodeParameters` subclass, an annotated class
+attribute per parameter (`q_factor: float = param(40.0, "quality factor", ...)`; the annotation
+is the type: bool, int, float, str or list[str]). The node declares them with
+`GranchainNode.declare_params` and reads them as typed attributes (`self.params.q_factor`,
+always the current value), so a misspelt name is an AttributeError that a linter or type checker
+sees, not a string looked up at run time. The module's `PARAMETERS` is the class's `table`, the
+`ParameterSpec`s in order; from it come
 
 * the rclpy `ParameterDescriptor`s (`ParameterSpec.descriptor`): the description with the
   unit, `read_only` for what is fixed once the node has started, the closed range as
@@ -19,17 +25,36 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, ClassVar, TypeVar
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.exceptions import ParameterUninitializedException
 from rclpy.parameter import Parameter
 
 from ..base.errors import ParameterError
 from ..base.validation import number, whole_number
 
-#: A node's own check: (value, the node's other parameter values by name) -> the accepted value.
-Check = Callable[[Any, Mapping[str, Any]], Any]
+if TYPE_CHECKING:
+    from rclpy.node import Node
+
+
+class Others:
+    """What a node's own check sees of the node's other parameters: their values as attributes (`others.scene`),
+    pending ones as they would be."""
+
+    def __init__(self, values: Mapping[str, Any]) -> None:
+        self._values = dict(values)
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self.__dict__["_values"][name]
+        except KeyError:
+            raise AttributeError(f"no parameter {name!r} to check against") from None
+
+
+#: A node's own check: (value, the node's other parameters) -> the accepted value.
+Check = Callable[[Any, Others], Any]
 
 
 class Changes(enum.Enum):
@@ -142,7 +167,7 @@ class ParameterSpec:
         `others` holds the node's other parameter values by name, for a `check` that needs them.
         """
         value = self._validate_type_and_range(value)
-        return value if self.check is None else self.check(value, others or {})
+        return value if self.check is None else self.check(value, Others(others or {}))
 
     def _validate_type_and_range(self, value: Any) -> Any:
         key = self.name
@@ -225,3 +250,84 @@ def markdown_table(table: Table) -> str:
         cells = (f"`{s.name}`", _TYPE_NAMES[s.type], s.unit, s.range_text(), default, s.changes.value, s.description)
         rows.append("| " + " | ".join(_cell(c) for c in cells) + " |")
     return "\n".join(rows)
+
+
+# -- the declaration ----------------------------------------------------------------------------
+#: The annotations a `NodeParameters` attribute may carry, and the parameter type each stands for.
+_ANNOTATIONS = {"bool": bool, "int": int, "float": float, "str": str, "list[str]": list}
+
+
+@dataclass(frozen=True)
+class Declared:
+    """What `param` returns: a `ParameterSpec` less its name and type (the attribute's name and annotation)."""
+
+    default: Any
+    description: str
+    unit: str = ""
+    low: float | None = None
+    high: float | None = None
+    options: Mapping[str, Any] = field(default_factory=dict)  # low_open, high_open, changes, choices, allowed, check
+
+    def spec(self, name: str, kind: type) -> ParameterSpec:
+        return ParameterSpec(name, kind, self.default, self.description, self.unit, self.low, self.high,
+                             **self.options)  # fmt: skip
+
+
+def param(
+    default: Any, description: str, unit: str = "", low: float | None = None, high: float | None = None, **options: Any
+) -> Any:
+    """One parameter of a `NodeParameters` class, in `ParameterSpec`'s order less name and type.
+
+    Typed `Any`, as `dataclasses.field` is, so that the attribute reads as its annotation says.
+    """
+    return Declared(default, description, unit, low, high, dict(options))
+
+
+class _Value:
+    """The class attribute behind one parameter: on the class its `ParameterSpec`, on an instance the node's value."""
+
+    def __init__(self, spec: ParameterSpec) -> None:
+        self.spec = spec
+
+    def __get__(self, obj: NodeParameters | None, owner: type) -> Any:
+        if obj is None:
+            return self.spec
+        try:
+            return obj.node.get_parameter(self.spec.name).value
+        except ParameterUninitializedException:  # a text list not set reads as []
+            return []
+
+    def __set__(self, obj: NodeParameters, value: Any) -> None:
+        raise AttributeError(f"{self.spec.name}: a node parameter is set through set_parameters, not assigned")
+
+
+P = TypeVar("P", bound="NodeParameters")
+
+
+class NodeParameters:
+    """A node's parameters: subclass it with one annotated `param(...)` attribute per parameter.
+
+    `table` is the class's `ParameterSpec`s: its own in the order written, then those of the class
+    it extends (the managed nodes' `autostart` comes last). An instance, bound to the node that
+    declared them, reads each as the node's current value.
+    """
+
+    table: ClassVar[tuple[ParameterSpec, ...]] = ()
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        own = []
+        for name, annotation in cls.__dict__.get("__annotations__", {}).items():
+            declared = cls.__dict__.get(name)
+            if not isinstance(declared, Declared):
+                raise TypeError(f"{cls.__name__}.{name}: declare it as `{name}: TYPE = param(...)`")
+            kind = _ANNOTATIONS.get(str(annotation).replace(" ", ""))
+            if kind is None:
+                raise TypeError(f"{cls.__name__}.{name}: annotate it as one of {', '.join(_ANNOTATIONS)}")
+            spec = declared.spec(name, kind)
+            setattr(cls, name, _Value(spec))
+            own.append(spec)
+        cls.table = check_table([*own, *cls.table])
+
+    def __init__(self, node: Node) -> None:
+        self.node = node

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import importlib
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from typing import Any
 
 from rclpy.clock import Clock as RosClock
@@ -44,7 +44,7 @@ from .common import (
 )
 from .function_generator import BURST_TOPIC
 from .horn import DRIVE_TOPIC, TIP_TOPIC
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, NodeParameters, Others, param
 from .spectrum import SPECTRUM_TOPIC
 from .twin import RESIDUAL_TOPIC, TWIN_OUTPUT_TOPIC
 from .vibrometer import channel_topic
@@ -106,7 +106,7 @@ def matching_reader_qos(offered: list[QoSProfile]) -> QoSProfile:
     return qos
 
 
-def _check_topics(value: list[str], others: Mapping[str, Any]) -> list[str]:
+def _check_topics(value: list[str], others: Others) -> list[str]:
     from rclpy.exceptions import InvalidTopicNameException
     from rclpy.validate_topic_name import validate_topic_name
 
@@ -119,19 +119,32 @@ def _check_topics(value: list[str], others: Mapping[str, Any]) -> list[str]:
     return value
 
 
-#: The recorder node's parameters (docs/nodes.md shows them).
-PARAMETERS = check_table([
-    ParameterSpec("topics", list, [], "topics to record (relative to the namespace, or absolute); not set: what a "
-                  "lab keeps (all but the full-rate chain state and tip motion)", changes=Changes.NEVER,
-                  allowed="topic names", check=_check_topics),
-    ParameterSpec("all", bool, False, "record every topic it can type (custom or standard), as topics appear",
-                  changes=Changes.NEVER),
-    ParameterSpec("path", str, "session.mcap", "the recording: NAME.mcap one file; another new name a bag folder "
-                  "NAME/ (metadata.yaml, NAME_0.mcap)", changes=Changes.NEVER, allowed="a new file or bag name"),
-    ParameterSpec("overwrite", bool, False, "replace an existing file or bag of that name", changes=Changes.NEVER),
-    ParameterSpec("scene_yaml", str, "", "the scene to store in the file, as YAML text", changes=Changes.NEVER),
-    ParameterSpec("compression", str, "none", "chunk compression", choices=COMPRESSIONS, changes=Changes.NEVER),
-])  # fmt: skip
+class RecorderParameters(NodeParameters):
+    """The recorder node's parameters (docs/nodes.md shows them)."""
+
+    topics: list[str] = param(
+        [],
+        "topics to record (relative to the namespace, or absolute); not set: what a "
+        "lab keeps (all but the full-rate chain state and tip motion)",
+        changes=Changes.NEVER,
+        allowed="topic names",
+        check=_check_topics,
+    )
+    all: bool = param(
+        False, "record every topic it can type (custom or standard), as topics appear", changes=Changes.NEVER
+    )
+    path: str = param(
+        "session.mcap",
+        "the recording: NAME.mcap one file; another new name a bag folder NAME/ (metadata.yaml, NAME_0.mcap)",
+        changes=Changes.NEVER,
+        allowed="a new file or bag name",
+    )
+    overwrite: bool = param(False, "replace an existing file or bag of that name", changes=Changes.NEVER)
+    scene_yaml: str = param("", "the scene to store in the file, as YAML text", changes=Changes.NEVER)
+    compression: str = param("none", "chunk compression", choices=COMPRESSIONS, changes=Changes.NEVER)
+
+
+PARAMETERS = RecorderParameters.table
 
 #: Wall-clock seconds between looks at the graph for topics to record (with `all`, or listed topics of unknown type).
 DISCOVERY_PERIOD = 0.2
@@ -142,15 +155,15 @@ class RecorderNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("recorder", **kwargs)
-        p = self.declare_table(PARAMETERS)
+        self.params = p = self.declare_params(RecorderParameters)
         try:
-            self.writer = SessionWriter(p["path"], p["scene_yaml"], namespace=self.get_namespace(),
-                                        overwrite=p["overwrite"], compression=p["compression"])  # fmt: skip
+            self.writer = SessionWriter(p.path, p.scene_yaml, namespace=self.get_namespace(),
+                                        overwrite=p.overwrite, compression=p.compression)  # fmt: skip
         except InputError:
-            Node.destroy_node(self)  # nothing of this node exists yet (see declare_table)
+            Node.destroy_node(self)  # nothing of this node exists yet (see declare_params)
             raise
-        self._all = p["all"]
-        listed = p["topics"] or ([] if self._all else list(KEPT_TOPICS))
+        self._all = p.all
+        listed = p.topics or ([] if self._all else list(KEPT_TOPICS))
         known = {self.resolve_topic_name(t): t for t in GRAPH_TOPICS}  # resolved name -> the graph's name
         self._wanted: dict[str, str | None] = {}  # resolved name -> type (None: found when it appears)
         for topic in listed:

@@ -31,7 +31,7 @@ from ..io.mcap_session import Skipped, inspect_session, iter_session_messages
 from ..io.vibrometer_files import read_export
 from .common import CLOCK_TOPIC, OK, WARN, GranchainNode, clock_qos, spin_node, stream_qos
 from .convert import stamp, to_field
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, NodeParameters, param
 from .recorder import GRAPH_TOPICS, message_class, writer_qos
 from .vibrometer import CHANNELS, channel_topic
 
@@ -46,18 +46,31 @@ def _named(path: str, what: str) -> str:
     return path
 
 
-#: The file_source node's parameters (docs/nodes.md shows them).
-FILE_SOURCE_PARAMETERS = check_table([
-    ParameterSpec("path", str, "", "the vibrometer export file (CSV, UFF, WAV, NPZ, MAT)", changes=Changes.NEVER,
-                  check=lambda value, _: _named(value, "the vibrometer export file")),
-    ParameterSpec("sensitivity", float, 0.0, "vibrometer sensitivity when the file holds volts; 0: it holds m/s "
-                  "(WAV needs it)", "(m/s)/V", 0.0, 1.0e6, changes=Changes.NEVER),
-    ParameterSpec("output_target", str, "last_sphere", "target name of the output channel (e.g. sphere_6)"),
-    ParameterSpec("channel", str, "", "what a one-channel file is; \"\": output", choices=("", "input", "output"),
-                  changes=Changes.NEVER),
-    ParameterSpec("block_samples", int, BLOCK_SAMPLES, "samples per published block", "", 1, 10**8,
-                  changes=Changes.NEVER),
-])  # fmt: skip
+class FileSourceParameters(NodeParameters):
+    """The file source node's parameters (docs/nodes.md shows them)."""
+
+    path: str = param(
+        "",
+        "the vibrometer export file (CSV, UFF, WAV, NPZ, MAT)",
+        changes=Changes.NEVER,
+        check=lambda value, _: _named(value, "the vibrometer export file"),
+    )
+    sensitivity: float = param(
+        0.0,
+        "vibrometer sensitivity when the file holds volts; 0: it holds m/s (WAV needs it)",
+        "(m/s)/V",
+        0.0,
+        1.0e6,
+        changes=Changes.NEVER,
+    )
+    output_target: str = param("last_sphere", "target name of the output channel (e.g. sphere_6)")
+    channel: str = param(
+        "", 'what a one-channel file is; "": output', choices=("", "input", "output"), changes=Changes.NEVER
+    )
+    block_samples: int = param(BLOCK_SAMPLES, "samples per published block", "", 1, 10**8, changes=Changes.NEVER)
+
+
+FILE_SOURCE_PARAMETERS = FileSourceParameters.table
 
 
 class FileSourceNode(GranchainNode):
@@ -65,8 +78,8 @@ class FileSourceNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("file_source", sim_time=False, **kwargs)
-        p = self.declare_table(FILE_SOURCE_PARAMETERS)
-        path, sensitivity, channel, block = p["path"], p["sensitivity"], p["channel"], p["block_samples"]
+        self.params = p = self.declare_params(FileSourceParameters)
+        path, sensitivity, channel, block = p.path, p.sensitivity, p.channel, p.block_samples
         self.export = read_export(path, sensitivity or None)
         if channel and list(self.export.channels) != [channel]:
             if len(self.export.channels) != 1:
@@ -93,7 +106,7 @@ class FileSourceNode(GranchainNode):
             self.done = True
             self.report(OK, "done", blocks=k)
             return
-        targets = {"input": "horn_tip", "output": self.value("output_target")}
+        targets = {"input": "horn_tip", "output": self.params.output_target}
         start = e.start + first / e.sample_rate
         for channel, samples in e.channels.items():
             msg = WaveformBlock(sequence=k, sample_rate=e.sample_rate, quantity="velocity", unit="m/s",
@@ -107,14 +120,22 @@ class FileSourceNode(GranchainNode):
         self._next += 1
 
 
-#: The replay node's parameters (docs/nodes.md shows them).
-REPLAY_PARAMETERS = check_table([
-    ParameterSpec("path", str, "", "the session to replay: an .mcap file or a bag folder", changes=Changes.NEVER,
-                  check=lambda value, _: _named(value, "the session file or bag folder to replay")),
-    ParameterSpec("rate", float, 1.0, "replay speed against the recorded timing; 0: as fast as the readers take it",
-                  "", 0.0, 1.0e6),
-    ParameterSpec("loop", bool, False, "start again at the end"),
-])  # fmt: skip
+class ReplayParameters(NodeParameters):
+    """The replay node's parameters (docs/nodes.md shows them)."""
+
+    path: str = param(
+        "",
+        "the session to replay: an .mcap file or a bag folder",
+        changes=Changes.NEVER,
+        check=lambda value, _: _named(value, "the session file or bag folder to replay"),
+    )
+    rate: float = param(
+        1.0, "replay speed against the recorded timing; 0: as fast as the readers take it", "", 0.0, 1.0e6
+    )
+    loop: bool = param(False, "start again at the end")
+
+
+REPLAY_PARAMETERS = ReplayParameters.table
 
 #: Topics ROS keeps global: a replay republishes them where they were, whatever its namespace.
 GLOBAL_TOPICS = ("/diagnostics", "/rosout", "/parameter_events", "/tf", "/tf_static")
@@ -179,7 +200,8 @@ class ReplayNode(GranchainNode):
 
     def __init__(self, topics: list[str] | None = None, log_skipped: bool = True, **kwargs: Any) -> None:
         super().__init__("replay", sim_time=False, **kwargs)
-        path = self.declare_table(REPLAY_PARAMETERS)["path"]
+        self.params = self.declare_params(ReplayParameters)
+        path = self.params.path
         summary = inspect_session(path, strict=False)
         self.session_namespace = summary.namespace
         self.skipped = Skipped()
@@ -279,14 +301,14 @@ class ReplayNode(GranchainNode):
     def _tick(self) -> None:
         if self.done:
             return
-        rate = self.value("rate")
+        rate = self.params.rate
         now = time.perf_counter()
         if self._t0 is None:
             self._t0 = now
         first_log = self._messages[0][1]
         for _ in range(BATCH):  # a few per tick: readers keep up, queues stay short
             if self._index >= len(self._messages):
-                if self.value("loop"):
+                if self.params.loop:
                     self._index, self._t0 = 0, now
                     continue
                 self.done = True

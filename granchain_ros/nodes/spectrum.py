@@ -7,7 +7,6 @@ default) or absolute.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -17,14 +16,14 @@ from ..analysis.spectrum import amplitude_spectrum, impulse_period, locking_orde
 from ..base.errors import ParameterError
 from .common import ERROR, OK, GranchainNode, reader_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
-from .parameters import Changes, Check, ParameterSpec, check_table
+from .parameters import Changes, Check, NodeParameters, Others, param
 
 SPECTRUM_TOPIC = "spectrum/output"
 TOPIC_NAME = "a ROS topic name, relative (vibrometer/output/velocity) or absolute (/rig1/vibrometer/output/velocity)"
 
 
 def _topic_name(key: str) -> Check:
-    def check(value: str, others: Mapping[str, Any]) -> str:
+    def check(value: str, others: Others) -> str:
         from rclpy.exceptions import InvalidTopicNameException
         from rclpy.validate_topic_name import validate_topic_name
 
@@ -38,20 +37,32 @@ def _topic_name(key: str) -> Check:
     return check
 
 
-#: The spectrum node's parameters (docs/nodes.md shows them).
-PARAMETERS = check_table([
-    ParameterSpec("topic", str, "vibrometer/output/velocity", "the WaveformBlock topic to analyse",
-                  changes=Changes.NEVER, allowed="a topic name, relative or absolute", check=_topic_name("topic")),
-    ParameterSpec("output_topic", str, SPECTRUM_TOPIC, "the Spectrum topic to publish on", changes=Changes.NEVER,
-                  allowed="a topic name, relative or absolute", check=_topic_name("output_topic")),
-    ParameterSpec("window", float, 600.0e-6, "length of each (non-overlapping) window", "s", 0.0, 10.0,
-                  low_open=True),
-    ParameterSpec("drive_frequency", float, 73.0e3, "the drive frequency, for the locking order f/k", "Hz",
-                  0.0, 1.0e9, low_open=True),
-    ParameterSpec("relative_height", float, 0.25, "height of a line against the largest peak", "", 0.0, 1.0,
-                  low_open=True),
-    ParameterSpec("min_frequency", float, 5.0e3, "lines below this frequency are not counted", "Hz", 0.0, 1.0e9),
-])  # fmt: skip
+class SpectrumParameters(NodeParameters):
+    """The spectrum node's parameters (docs/nodes.md shows them)."""
+
+    topic: str = param(
+        "vibrometer/output/velocity",
+        "the WaveformBlock topic to analyse",
+        changes=Changes.NEVER,
+        allowed="a topic name, relative or absolute",
+        check=_topic_name("topic"),
+    )
+    output_topic: str = param(
+        SPECTRUM_TOPIC,
+        "the Spectrum topic to publish on",
+        changes=Changes.NEVER,
+        allowed="a topic name, relative or absolute",
+        check=_topic_name("output_topic"),
+    )
+    window: float = param(600.0e-6, "length of each (non-overlapping) window", "s", 0.0, 10.0, low_open=True)
+    drive_frequency: float = param(
+        73.0e3, "the drive frequency, for the locking order f/k", "Hz", 0.0, 1.0e9, low_open=True
+    )
+    relative_height: float = param(0.25, "height of a line against the largest peak", "", 0.0, 1.0, low_open=True)
+    min_frequency: float = param(5.0e3, "lines below this frequency are not counted", "Hz", 0.0, 1.0e9)
+
+
+PARAMETERS = SpectrumParameters.table
 
 
 class SpectrumNode(GranchainNode):
@@ -59,8 +70,8 @@ class SpectrumNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("spectrum", **kwargs)
-        p = self.declare_table(PARAMETERS)
-        topic, output = p["topic"], p["output_topic"]
+        self.params = p = self.declare_params(SpectrumParameters)
+        topic, output = p.topic, p.output_topic
         self._spectrum_pub = self.create_publisher(Spectrum, output, stream_qos(8))
         self.create_subscription(WaveformBlock, topic, self._on_block, reader_qos())
         self._chunks: list[np.ndarray] = []
@@ -82,7 +93,7 @@ class SpectrumNode(GranchainNode):
         samples = from_field(msg.samples).copy()
         self._chunks.append(samples)
         self._count += len(samples)
-        window = max(2, int(round(self.get_parameter("window").value * msg.sample_rate)))
+        window = max(2, int(round(self.params.window * msg.sample_rate)))
         while self._count >= window:
             data = np.concatenate(self._chunks)
             self.publish_spectrum(data[:window], msg.sample_rate)
@@ -91,9 +102,9 @@ class SpectrumNode(GranchainNode):
             self._start += window / msg.sample_rate
 
     def publish_spectrum(self, samples: np.ndarray, rate: float) -> Spectrum:
-        p = {name: self.get_parameter(name).value for name in ("drive_frequency", "relative_height", "min_frequency")}
+        p = self.params
         spectrum = amplitude_spectrum(samples, rate)
-        lines = spectral_lines(spectrum, relative_height=p["relative_height"], min_frequency=p["min_frequency"])
+        lines = spectral_lines(spectrum, relative_height=p.relative_height, min_frequency=p.min_frequency)
         meta = self._meta
         msg = Spectrum(
             source=meta.source,
@@ -108,8 +119,8 @@ class SpectrumNode(GranchainNode):
             line_frequencies=to_field(lines.frequencies),
             line_amplitudes=to_field(lines.amplitudes),
             lowest_line=lines.lowest,
-            drive_frequency=p["drive_frequency"],
-            locking_order=locking_order(lines.lowest, p["drive_frequency"]) or 0,
+            drive_frequency=p.drive_frequency,
+            locking_order=locking_order(lines.lowest, p.drive_frequency) or 0,
             impulse_period=impulse_period(samples, rate),
         )
         msg.header.stamp = stamp(self._start or 0.0)

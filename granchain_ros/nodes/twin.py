@@ -14,7 +14,6 @@ scene's duration.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -27,7 +26,7 @@ from ..physics.scene import Scene, scene_from_dict, yaml_load
 from ..physics.stability import check_step
 from .common import ERROR, OK, GranchainNode, reader_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, NodeParameters, Others, param
 from .vibrometer import channel_topic
 
 TWIN_OUTPUT_TOPIC = "twin/output/velocity"
@@ -43,18 +42,25 @@ def twin_scene(scene_yaml: str) -> Scene:
     return scene
 
 
-def _check_scene_yaml(value: str, others: Mapping[str, Any]) -> str:
+def _check_scene_yaml(value: str, others: Others) -> str:
     if value:
         twin_scene(value)
     return value
 
 
-#: The twin node's parameters (docs/nodes.md shows them).
-PARAMETERS = check_table([
-    ParameterSpec("scene_yaml", str, "", "the twin's scene as YAML text (a calibrated scene, or the rig's); its "
-                  "chain is driven by the input channel", changes=Changes.UNTIL_RUN,
-                  allowed="a scene that loads, solver verlet", check=_check_scene_yaml),
-])  # fmt: skip
+class TwinParameters(NodeParameters):
+    """The twin node's parameter (docs/nodes.md shows it)."""
+
+    scene_yaml: str = param(
+        "",
+        "the twin's scene as YAML text (a calibrated scene, or the rig's); its chain is driven by the input channel",
+        changes=Changes.UNTIL_RUN,
+        allowed="a scene that loads, solver verlet",
+        check=_check_scene_yaml,
+    )
+
+
+PARAMETERS = TwinParameters.table
 
 
 class TwinNode(GranchainNode):
@@ -62,8 +68,8 @@ class TwinNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("twin", sim_time=False, **kwargs)
-        self.declare_table(PARAMETERS)
-        text = self.value("scene_yaml")
+        self.params = self.declare_params(TwinParameters)
+        text = self.params.scene_yaml
         if not text:
             raise SceneError("scene_yaml", "", "the twin needs its scene (granchain run --twin [CALIBRATED.yaml])")
         self.scene = twin_scene(text)

@@ -32,14 +32,14 @@ from ..instruments.digitizer import Digitizer
 from ..instruments.lab import DigitizerConfig
 from ..instruments.vibrometer import VibrometerChannel
 from ..instruments.visa import InstrumentError
-from ..physics.scene import VibrometerSettings, check_vibrometer
+from ..physics.scene import EFFECT_DEFAULTS, VibrometerSettings, check_vibrometer
 from .chain import STATE_TOPIC
 from .common import (
-    AUTOSTART,
     CLOCK_TOPIC,
     ERROR,
     OK,
     ManagedNode,
+    ManagedParameters,
     clock_qos,
     latched_qos,
     reader_qos,
@@ -48,7 +48,7 @@ from .common import (
 )
 from .convert import from_field, seconds, stamp, to_field
 from .function_generator import BURST_TOPIC
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, param
 
 CHANNELS = ("input", "output")
 #: Samples per published block of a measured record.
@@ -60,31 +60,50 @@ def channel_topic(channel: str) -> str:
     return f"vibrometer/{channel}/velocity"
 
 
-#: The vibrometer node's parameters (docs/nodes.md shows them). The effects are opt-in: 0 is an effect not called for.
-PARAMETERS = check_table([
-    ParameterSpec("sample_rate", float, 0.0, "sample rate; 0: the chain's output rate (it must divide it)", "Hz",
-                  0.0, 1.0e12, changes=Changes.UNTIL_RUN),
-    ParameterSpec("bandwidth", float, 0.0, "analogue bandwidth (2nd-order Butterworth low-pass); 0: none", "Hz",
-                  0.0, 1.0e12, changes=Changes.UNTIL_RUN),
-    ParameterSpec("noise", bool, False, "add the noise floor", changes=Changes.UNTIL_RUN),
-    ParameterSpec("noise_floor", float, 0.0, "rms of the white noise (with noise true)", "m/s", 0.0, 1.0e3,
-                  changes=Changes.UNTIL_RUN),
-    ParameterSpec("seed", int, 0, "seed of the noise", "", 0, 2**63 - 1, changes=Changes.UNTIL_RUN),
-    ParameterSpec("range", float, 2.0, "full scale +/- range of the digitiser (with bits)", "m/s", 0.0, 1.0e4,
-                  low_open=True, changes=Changes.UNTIL_RUN),
-    ParameterSpec("bits", int, 0, "digitiser bits; 0: no quantisation", "", 0, 32, changes=Changes.UNTIL_RUN),
-    ParameterSpec("backend", str, "sim", "sim: the virtual vibrometer; visa: a digitizer on the real one",
-                  choices=("sim", "visa"), changes=Changes.NEVER),
-    ParameterSpec("resource", str, "", "VISA address of the digitizer (wins over instrument_yaml's)",
-                  changes=Changes.NEVER),
-    ParameterSpec("instrument_yaml", str, "", "the digitizer section of a lab.yaml, as YAML text",
-                  changes=Changes.NEVER),
-    ParameterSpec("scene_yaml", str, "", "the scene a simulated digitizer (driver: simulated) records",
-                  changes=Changes.NEVER),
-    ParameterSpec("output_target", str, "last_sphere", "target name of the output channel (visa)"),
-    ParameterSpec("records", int, 0, "records to take (visa); 0: no end", "", 0, 10**9),
-    AUTOSTART,
-])  # fmt: skip
+class VibrometerParameters(ManagedParameters):
+    """The vibrometer node's parameters (docs/nodes.md shows them). The effects are opt-in: 0 is an effect not
+    called for."""
+
+    sample_rate: float = param(
+        0.0, "sample rate; 0: the chain's output rate (it must divide it)", "Hz", 0.0, 1.0e12, changes=Changes.UNTIL_RUN
+    )
+    bandwidth: float = param(
+        0.0,
+        "analogue bandwidth (2nd-order Butterworth low-pass); 0: none",
+        "Hz",
+        0.0,
+        1.0e12,
+        changes=Changes.UNTIL_RUN,
+    )
+    noise: bool = param(False, "add the noise floor", changes=Changes.UNTIL_RUN)
+    noise_floor: float = param(
+        0.0, "rms of the white noise (with noise true)", "m/s", 0.0, 1.0e3, changes=Changes.UNTIL_RUN
+    )
+    seed: int = param(0, "seed of the noise", "", 0, 2**63 - 1, changes=Changes.UNTIL_RUN)
+    range: float = param(
+        EFFECT_DEFAULTS["vibrometer.range"],  # the scene's, for vibrometer_quantisation without a range
+        "full scale +/- range of the digitiser (with bits)",
+        "m/s",
+        0.0,
+        1.0e4,
+        low_open=True,
+        changes=Changes.UNTIL_RUN,
+    )
+    bits: int = param(0, "digitiser bits; 0: no quantisation", "", 0, 32, changes=Changes.UNTIL_RUN)
+    backend: str = param(
+        "sim",
+        "sim: the virtual vibrometer; visa: a digitizer on the real one",
+        choices=("sim", "visa"),
+        changes=Changes.NEVER,
+    )
+    resource: str = param("", "VISA address of the digitizer (wins over instrument_yaml's)", changes=Changes.NEVER)
+    instrument_yaml: str = param("", "the digitizer section of a lab.yaml, as YAML text", changes=Changes.NEVER)
+    scene_yaml: str = param("", "the scene a simulated digitizer (driver: simulated) records", changes=Changes.NEVER)
+    output_target: str = param("last_sphere", "target name of the output channel (visa)")
+    records: int = param(0, "records to take (visa); 0: no end", "", 0, 10**9)
+
+
+PARAMETERS = VibrometerParameters.table
 
 
 class VibrometerBackend(Protocol):
@@ -143,15 +162,14 @@ class VirtualVibrometer:
 
     def settings(self) -> VibrometerSettings:
         """The instrument effects the parameters call for (a parameter at 0 is an effect not called for)."""
-        p = {name: self.node.value(name) for name in ("sample_rate", "bandwidth", "noise", "noise_floor", "seed",
-                                                      "range", "bits")}  # fmt: skip
+        p = self.node.params
         return VibrometerSettings(
-            sample_rate=p["sample_rate"] or None,
-            bandwidth=p["bandwidth"] or None,
-            noise_floor=p["noise_floor"] if p["noise"] else None,
-            seed=p["seed"],
-            range=p["range"] if p["bits"] else None,
-            bits=p["bits"] or None,
+            sample_rate=p.sample_rate or None,
+            bandwidth=p.bandwidth or None,
+            noise_floor=p.noise_floor if p.noise else None,
+            seed=p.seed,
+            range=p.range if p.bits else None,
+            bits=p.bits or None,
         )
 
     def _open(self, rate: float) -> None:
@@ -230,8 +248,8 @@ class DigitizerVibrometer:
             self._clock_pub = node.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
             node.create_subscription(ToneBurst, BURST_TOPIC, self._on_burst, latched_qos())
         self.fault = None
-        self.config = digitizer_from_yaml(node.value("instrument_yaml"), node.value("resource"))
-        scene_yaml = node.value("scene_yaml")
+        self.config = digitizer_from_yaml(node.params.instrument_yaml, node.params.resource)
+        scene_yaml = node.params.scene_yaml
         scene = scene_from_dict(yaml_load(scene_yaml)) if scene_yaml else None
         try:
             self.digitizer = open_digitizer(self.config, scene)
@@ -286,7 +304,7 @@ class DigitizerVibrometer:
         except InstrumentError as exc:
             self._fail(str(exc))
             return
-        targets = {"input": "horn_tip", "output": node.value("output_target")}
+        targets = {"input": "horn_tip", "output": node.params.output_target}
         end = self._trigger_time
         for channel, trace in traces.items():
             velocity = trace.velocity(self.config.channels[channel].sensitivity)
@@ -302,7 +320,7 @@ class DigitizerVibrometer:
         self._clock_pub.publish(Clock(clock=stamp(end)))
         self.records += 1
         label = self.digitizer.label
-        if self.records == node.value("records"):
+        if self.records == node.params.records:
             node.report(OK, f"{label}: record {self.records} published; done", records=self.records)
             self.cleanup()
             return
@@ -323,12 +341,10 @@ class VibrometerNode(ManagedNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("vibrometer", **kwargs)
-        p = self.declare_table(PARAMETERS)
+        self.params = p = self.declare_params(VibrometerParameters)
         self._channel_pubs = {c: self.create_publisher(WaveformBlock, channel_topic(c), stream_qos()) for c in CHANNELS}
         self._sequence = dict.fromkeys(CHANNELS, 0)
-        self.backend: VibrometerBackend = (
-            DigitizerVibrometer(self) if p["backend"] == "visa" else VirtualVibrometer(self)
-        )
+        self.backend: VibrometerBackend = DigitizerVibrometer(self) if p.backend == "visa" else VirtualVibrometer(self)
         self.report(OK, "unconfigured")
         self.autostart()
 

@@ -23,7 +23,7 @@ from ..viz.rerun_views import DEFAULT_EXAGGERATION, RunViews, open_recording
 from .chain import DECIMATED_STATE_TOPIC, STATE_TOPIC
 from .common import OK, WARN, GranchainNode, reader_qos, spin_node
 from .convert import from_field, seconds
-from .parameters import Changes, ParameterSpec, check_table
+from .parameters import Changes, NodeParameters, param
 from .spectrum import SPECTRUM_TOPIC
 from .twin import RESIDUAL_TOPIC, TWIN_OUTPUT_TOPIC
 from .vibrometer import CHANNELS, channel_topic
@@ -71,15 +71,26 @@ def log_message(views: RunViews, topic: str, msg: Any) -> None:
         views.chain(seconds(msg.header.stamp), msg.sample_rate, msg.radius, *chain_arrays(msg))
 
 
-#: The visualiser node's parameters (docs/nodes.md shows them).
-PARAMETERS = check_table([
-    ParameterSpec("rrd", str, "", "the .rrd file to write (the default sink, no viewer needed)", changes=Changes.NEVER),
-    ParameterSpec("spawn", bool, False, "open a local Rerun viewer", changes=Changes.NEVER),
-    ParameterSpec("connect", str, "", "URL of a running Rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy",
-                  changes=Changes.NEVER),
-    ParameterSpec("exaggeration", float, DEFAULT_EXAGGERATION, "factor on the displacements in the 3-D chain", "",
-                  0.0, 1.0e6, low_open=True, changes=Changes.NEVER),
-])  # fmt: skip
+class VisualiserParameters(NodeParameters):
+    """The visualiser node's parameters (docs/nodes.md shows them)."""
+
+    rrd: str = param("", "the .rrd file to write (the default sink, no viewer needed)", changes=Changes.NEVER)
+    spawn: bool = param(False, "open a local Rerun viewer", changes=Changes.NEVER)
+    connect: str = param(
+        "", "URL of a running Rerun viewer, e.g. rerun+http://127.0.0.1:9876/proxy", changes=Changes.NEVER
+    )
+    exaggeration: float = param(
+        DEFAULT_EXAGGERATION,
+        "factor on the displacements in the 3-D chain",
+        "",
+        0.0,
+        1.0e6,
+        low_open=True,
+        changes=Changes.NEVER,
+    )
+
+
+PARAMETERS = VisualiserParameters.table
 
 
 class VisualiserNode(GranchainNode):
@@ -87,8 +98,8 @@ class VisualiserNode(GranchainNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("visualiser", **kwargs)
-        p = self.declare_table(PARAMETERS)
-        rrd, spawn, connect, factor = p["rrd"], p["spawn"], p["connect"], p["exaggeration"]
+        self.params = p = self.declare_params(VisualiserParameters)
+        rrd, spawn, connect, factor = p.rrd, p.spawn, p.connect, p.exaggeration
         if not (rrd or spawn or connect):
             raise ParameterError("visualiser.rrd", rrd, "give a file (rrd), spawn or connect")
         self.recording = open_recording(rrd or None, spawn=spawn, connect=connect or None)
