@@ -131,7 +131,7 @@ def check_run_memory(scene: Scene) -> None:
     """Refuse (before the graph starts) a `granchain run` whose vibrometer channels would not fit the memory budget:
     the run keeps both channels, and the spectrum node one, for the whole run (the chain's state is streamed)."""
     from ..base.limits import check_memory
-    from ..nodes.graph import vibrometer_samples
+    from ..nodes.rig import vibrometer_samples
 
     samples, rate = vibrometer_samples(scene)
     check_memory(2 * 3 * 8 * samples, f"{scene.name}: {samples} vibrometer samples per channel ({rate:g} Hz)",

@@ -31,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
     from rclpy.parameter import Parameter
 
     from ..io.mcap_session import reserved_recording
-    from ..nodes.graph import play_source
+    from ..nodes.session import play_source
     from ..nodes.sources import FileSourceNode
 
     check_record_options(args)

@@ -34,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     from rclpy.parameter import Parameter
 
     from ..io.mcap_session import inspect_session, reserved_recording
-    from ..nodes.graph import play_source, rig_arguments
+    from ..nodes.session import play_source, rig_arguments
     from ..nodes.sources import ReplayNode
 
     check_record_options(args)

@@ -130,7 +130,7 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
                          "granchain run steps the chain node with verlet; use granchain simulate")  # fmt: skip
     check_record_options(args)
     twin = _twin_scene(args, scene, lab)
-    from ..nodes.graph import rig_arguments
+    from ..nodes.session import rig_arguments
 
     rig_arguments(args.namespace, args.ros_args)  # checked before anything starts
     if source is None:

@@ -97,7 +97,7 @@ def test_shipped_launch_files_use_only_format_keys_granchain_runs(path):
 
 
 def test_rig_file_holds_the_parameters_granchain_run_gives_paper6(context):
-    from granchain_ros.nodes.graph import node_parameters
+    from granchain_ros.nodes.rig import node_parameters
     from granchain_ros.nodes.vibrometer import VibrometerNode
     from granchain_ros.physics import load_scene
 
