@@ -1,8 +1,9 @@
 # The multi-process rig of the paper-6 scene: function generator -> horn -> chain -> vibrometer -> spectrum,
-# one process per node, with the parameters `granchain run paper-6` gives them (granchain_ros/nodes/graph.py
-# node_parameters). Run it with `granchain launch launch/rig.launch.yaml [namespace:=/rig1] [amplitude:=1.0e-6]`
+# one process per node, with the parameters `granchain run paper-6` gives them (granchain_ros/nodes/rig.py).
+# Run it with `granchain launch launch/rig.launch.yaml [namespace:=/rig1] [amplitude:=1.0e-6]`
 # or, on a full ROS 2 install after a colcon build, `ros2 launch granchain_ros rig.launch.yaml`.
 # Only keys of the ROS 2 YAML launch format that granchain launch runs (docs/ros.md).
+# Written by `python -m granchain_ros.nodes.rig_launch --folder launch`: edit nodes/rig_launch.py, not this file.
 #
 # Every topic of the nodes is relative to their namespace (chain/state, vibrometer/output/velocity, ...).
 # /clock: the chain publishes it after each block and the other nodes follow it (simulated time, flow

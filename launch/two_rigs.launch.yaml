@@ -3,6 +3,7 @@
 # nodes remap /clock to their namespace's clock (/rig1/clock, /rig2/clock), so neither rig's
 # simulated time drives the other. `granchain launch launch/two_rigs.launch.yaml [amplitude_rig1:=...]`
 # Only keys of the ROS 2 YAML launch format that granchain launch runs (docs/ros.md).
+# Written by `python -m granchain_ros.nodes.rig_launch --folder launch`: edit nodes/rig_launch.py, not this file.
 # The nodes' topics are relative, so each rig's streams stay in its namespace (/rig1/chain/state, ...).
 launch:
   - arg:

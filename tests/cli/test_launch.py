@@ -96,6 +96,16 @@ def test_shipped_launch_files_use_only_format_keys_granchain_runs(path):
     assert sorted(p.name for p in LAUNCH.glob("*.launch.yaml")) == ["rig.launch.yaml", "two_rigs.launch.yaml"]
 
 
+def test_shipped_launch_files_are_written_from_the_run_description():
+    from granchain_ros.nodes.rig_launch import RIGS, launch_file
+
+    assert sorted(RIGS) == sorted(p.name for p in LAUNCH.glob("*.launch.yaml"))
+    for name in RIGS:
+        assert (LAUNCH / name).read_text() == launch_file(name), (
+            "run: python -m granchain_ros.nodes.rig_launch --folder launch"
+        )
+
+
 def test_rig_file_holds_the_parameters_granchain_run_gives_paper6(context):
     from granchain_ros.nodes.rig import node_parameters
     from granchain_ros.nodes.vibrometer import VibrometerNode
