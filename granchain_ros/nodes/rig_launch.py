@@ -28,7 +28,7 @@ SCENE = "paper-6"
 #: What each file's rigs are: (namespace, the launch argument of its amplitude, its default [m]; None: the scene's).
 RIGS: dict[str, list[tuple[str, str, float | None]]] = {
     "rig.launch.yaml": [("$(var namespace)", "amplitude", None)],
-    "two_rigs.launch.yaml": [("rig1", "amplitude_rig1", 2.0e-6), ("rig2", "amplitude_rig2", 1.0e-6)],
+    "two_rigs.launch.yaml": [("rig1", "amplitude_rig1", None), ("rig2", "amplitude_rig2", 1.0e-6)],
 }
 
 _HEADERS = {
