@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
 
     from ..io.sessions.bags import reserved_recording
     from ..io.sessions.inspection import inspect_session
-    from ..nodes.graph import play_source, rig_arguments
+    from ..nodes.session import play_source, rig_arguments
     from ..nodes.sources import ReplayNode
 
     check_record_options(args)
