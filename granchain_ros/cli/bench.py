@@ -1,4 +1,5 @@
-"""`granchain bench {throughput,pipeline,accuracy,effects,stress,calibrate,sweep}`: ratios measured side by side.
+"""`granchain bench {compile,throughput,pipeline,accuracy,effects,stress,calibrate,sweep}`: ratios measured side by
+side.
 
 Each writes Markdown to the terminal; with `--markdown FILE` it also rewrites its own block of
 FILE (`<!-- begin: granchain bench KIND -->` ... `<!-- end: ... -->`), stamped with the
@@ -51,6 +52,12 @@ def _accuracy_arguments(q: argparse.ArgumentParser) -> None:
     q.add_argument("--out", default=".", metavar="DIR", help="folder for the work-precision figure")
 
 
+def _compile_arguments(q: argparse.ArgumentParser) -> None:
+    _scene()(q)
+    q.add_argument("--duration", type=positive_float, default=20e-6, metavar="T", help="simulated time [s]")
+    q.add_argument("--methods", nargs="+", help="integrators (default: verlet rk4 dopri5 dop853 scipy_dop853)")
+
+
 def _stress_arguments(q: argparse.ArgumentParser) -> None:
     q.add_argument("--hard", action="store_true", help="include the long cases")
 
@@ -70,6 +77,9 @@ class Benchmark:
 #: The benchmarks, in the order `granchain bench --help` lists them. A new one: a module of
 #: studies/benchmarks/ and one entry here.
 BENCHMARKS: tuple[Benchmark, ...] = (
+    Benchmark("compile", "numba's compile time: each method's first call on a fresh cache against the cached call",
+              _compile_arguments, None,
+              lambda a, emit: _module("compile").compile_times(a.scene, a.duration, **_methods(a), emit=emit)),
     Benchmark("throughput", "ns per sphere-step of the chain kernel against a plain scalar loop",
               _throughput_arguments, 5,
               lambda a, emit: _module("throughput").throughput(sizes=a.sizes, repeats=a.repeats, emit=emit)),
@@ -89,6 +99,19 @@ BENCHMARKS: tuple[Benchmark, ...] = (
     Benchmark("sweep", "scenes per second: the batch kernel against one scene at a time", _scene(), 3,
               lambda a, emit: _module("sweep").sweep_throughput(a.scene, repeats=a.repeats, emit=emit)),
 )  # fmt: skip
+
+
+def _methods(args: argparse.Namespace) -> dict:
+    """The --methods given, checked against the registry (none: the benchmark's default)."""
+    if not args.methods:
+        return {}
+    from ..base.errors import OptionError
+    from ..physics.methods import METHODS
+
+    for method in args.methods:
+        if method not in METHODS:
+            raise OptionError("--methods", method, f"must be one of {', '.join(METHODS)}")
+    return {"methods": tuple(args.methods)}
 
 
 def register(sub: argparse._SubParsersAction) -> None:

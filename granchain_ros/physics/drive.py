@@ -19,6 +19,13 @@ them perform the same floating-point operations on the same numbers, so they agr
 bit: a chain fed the streamed samples and a kernel that evaluates the drive itself compute
 the same run.
 
+Compiled once for every method and effect set: the entry points (`drive_at`, `drive_steps`,
+`drive_times`) and `_response` are ordinary compiled functions that the kernels call. Only the
+elementary functions (`_sincos`, `_exp`) and a burst's phases are inlined at numba's IR level
+into the loops that use them: a call between compiled functions is not inlined by LLVM
+(measured: verlet on paper-6 ran 1.6x slower with them called), and the loops over steps
+vectorise only with their bodies inline.
+
 A drive is a schedule of bursts (`Horn.schedule()`, `HornDrive.schedule()`): one row per
 burst, [start, life, kind, amplitude, w, t_burst, decay, w_d, Re h, Im h, x_end, v_end]
 (SI units; columns 2.. are `tip_coefficients`). The horn is linear, so the tip is the sum of
@@ -297,7 +304,7 @@ def _resonant_burst(tau, w, decay, wd, hr, hi):  # noqa: ANN001, ANN202
     return (hr * s + hi * co) + x, w * (hr * co - hi * s) + v
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _response(tau, c, o):  # noqa: ANN001, ANN202
     """One burst at tau >= 0 after its start; its coefficients are c[o:o+10] (`tip_coefficients`)."""
     w, tb = c[o + 2], c[o + 3]

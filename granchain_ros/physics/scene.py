@@ -387,12 +387,62 @@ def scene_from_dict(data: Mapping[str, Any], folder: str | Path | None = None) -
     for key in data:
         if key not in _TOP_KEYS:
             raise SceneError(str(key), data[key], f"is not a known scene key; known keys: {', '.join(_TOP_KEYS)}")
-
     name = data.get("name", "scene")
     if not isinstance(name, str) or not name.strip():
         raise SceneError("name", name, "must be a non-empty string")
+    effects_raw = _effect_list(data)  # effects first: they decide which other keys may be given
+    effects = frozenset(effects_raw)
+    sections = _sections(data)
+    given = _effect_keys_given(data, sections, effects)
+    chain, horn, wall, drive = sections["chain"], sections["horn"], sections["wall"], sections["horn.drive"]
+    spheres = _integer(chain.get("spheres"), "chain.spheres", 1, 100_000)
+    radius = _number(chain.get("radius"), "chain.radius", "m", 0.0, 1.0)
+    sphere_material = _material(chain, "chain", need_density=True)
+    horn_material = _material(horn, "horn", need_density=False)
+    wall_material = _material(wall, "wall", need_density=False)
+    frequency = _number(drive.get("frequency"), "horn.drive.frequency", "Hz", 0.0, 1.0e9)
+    measured = _measured(drive, effects, folder)
+    if measured is None:
+        cycles = _integer(drive.get("cycles"), "horn.drive.cycles", 1, 10_000_000)
+        amplitude = _number(drive.get("amplitude"), "horn.drive.amplitude", "m", 0.0, radius, low_open=False)
+        start = _number(drive.get("start", 0.0), "horn.drive.start", "s", 0.0, 10.0, low_open=False)
+    else:
+        cycles, amplitude, start = 1, 0.0, 0.0  # the record's, once read (Scene.with_samples)
+    values = _effect_values(given, effects, frequency, sections["holder"])
+    default_solver = solver_from_dict(sections["solver"])
+    if measured is not None and default_solver.method != "verlet":
+        raise SceneError("solver.method", default_solver.method, "a measured drive (horn.drive.measured) is "
+                         "integrated with verlet, which takes the tip at its steps")  # fmt: skip
+    dt = default_solver.dt
+    duration = _number(data.get("duration"), "duration", "s", 0.0, 10.0)
+    if duration < dt:
+        raise SceneError("duration", data.get("duration"), f"must be at least one step (solver.dt = {dt:g} s)")
+    every = _integer(sections["output"].get("every", 1), "output.every", 1, 10_000_000)
+    output_interval = dt * every
+    vibrometer_settings = _vibrometer(effects, given, 1.0 / output_interval)
+    raw = _recorded(data, effects_raw, default_solver, every, measured, values, vibrometer_settings)
+    return Scene(
+        name=name,
+        spheres=spheres,
+        radius=radius,
+        sphere_material=sphere_material,
+        horn_material=horn_material,
+        wall_material=wall_material,
+        drive=ToneBurst(frequency, cycles, amplitude),
+        effects=effects,
+        duration=duration,
+        output_interval=output_interval,
+        vibrometer=vibrometer_settings,
+        drive_start=start,
+        measured=measured,
+        default_solver=default_solver,
+        raw=raw,
+        **values,
+    )
 
-    # Effects first: they decide which other keys may be given.
+
+def _effect_list(data: dict) -> list[str]:
+    """The scene's `effects`, checked: a list of known effects, each once."""
     effects_raw = data.get("effects", [])
     if effects_raw is None:
         effects_raw = []
@@ -403,8 +453,11 @@ def scene_from_dict(data: Mapping[str, Any], folder: str | Path | None = None) -
             raise SceneError("effects", effect, f"is not a known effect; known effects: {', '.join(EFFECTS)}")
     if len(set(effects_raw)) != len(effects_raw):
         raise SceneError("effects", effects_raw, "lists an effect twice")
-    effects = frozenset(effects_raw)
+    return effects_raw
 
+
+def _sections(data: dict) -> dict[str, dict]:
+    """The scene's sections, each checked for its keys (`_section`), by their dotted names."""
     chain = _section(
         data, "chain", ("spheres", "radius", "material", "density", "youngs_modulus", "poisson_ratio", "yield_strength")
     )
@@ -421,8 +474,14 @@ def scene_from_dict(data: Mapping[str, Any], folder: str | Path | None = None) -
     vibrometer = _section(
         data, "vibrometer", ("sample_rate", "bandwidth", "noise_floor", "seed", "range", "bits"), required=False
     )
+    return {"chain": chain, "horn": horn, "wall": wall, "holder": holder, "horn.drive": drive, "solver": solver,
+            "output": output, "vibrometer": vibrometer}  # fmt: skip
 
-    # A value for an effect the scene does not list is an error, never silently ignored.
+
+def _effect_keys_given(data: dict, sections: dict[str, dict], effects: frozenset[str]) -> dict[str, Any]:
+    """The values given for the effects' keys; a value for an effect the scene does not list is an error, never
+    silently ignored."""
+    horn, holder, vibrometer = sections["horn"], sections["holder"], sections["vibrometer"]
     given = {
         "damping": data.get("damping"),
         "precompression": data.get("precompression"),
@@ -435,21 +494,12 @@ def scene_from_dict(data: Mapping[str, Any], folder: str | Path | None = None) -
         for key in keys:
             if given.get(key) is not None and effect not in effects:
                 raise SceneError(key, given[key], f"belongs to the effect {effect}; add {effect} to effects to use it")
+    return given
 
-    spheres = _integer(chain.get("spheres"), "chain.spheres", 1, 100_000)
-    radius = _number(chain.get("radius"), "chain.radius", "m", 0.0, 1.0)
-    sphere_material = _material(chain, "chain", need_density=True)
-    horn_material = _material(horn, "horn", need_density=False)
-    wall_material = _material(wall, "wall", need_density=False)
 
-    frequency = _number(drive.get("frequency"), "horn.drive.frequency", "Hz", 0.0, 1.0e9)
-    measured = _measured(drive, effects, folder)
-    if measured is None:
-        cycles = _integer(drive.get("cycles"), "horn.drive.cycles", 1, 10_000_000)
-        amplitude = _number(drive.get("amplitude"), "horn.drive.amplitude", "m", 0.0, radius, low_open=False)
-        start = _number(drive.get("start", 0.0), "horn.drive.start", "s", 0.0, 10.0, low_open=False)
-    else:
-        cycles, amplitude, start = 1, 0.0, 0.0  # the record's, once read (Scene.with_samples)
+def _effect_values(given: dict[str, Any], effects: frozenset[str], frequency: float, holder: dict) -> dict[str, float]:
+    """The effects' constants of the `Scene` (damping, precompression, the horn's Q and resonance, the holder's):
+    checked, with the defaults of the effects listed and 0 (or none) for those not listed."""
 
     def effect_value(key: str, effect: str, unit: str, low: float, high: float, low_open: bool) -> float:
         if effect not in effects:
@@ -475,23 +525,18 @@ def scene_from_dict(data: Mapping[str, Any], folder: str | Path | None = None) -
         if holder_drag == 0.0 and holder_friction == 0.0:
             raise SceneError("holder", holder or None,
                              "holder_friction needs holder.drag [N s/m] or holder.friction [N] above 0")  # fmt: skip
+    return {"damping": damping, "precompression": precompression, "q_factor": q_factor,
+            "resonance_frequency": resonance_frequency, "holder_drag": holder_drag, "holder_friction": holder_friction,
+            "slip_velocity": slip_velocity}  # fmt: skip
 
-    default_solver = solver_from_dict(solver)
-    if measured is not None and default_solver.method != "verlet":
-        raise SceneError("solver.method", default_solver.method, "a measured drive (horn.drive.measured) is "
-                         "integrated with verlet, which takes the tip at its steps")  # fmt: skip
-    dt = default_solver.dt
-    duration = _number(data.get("duration"), "duration", "s", 0.0, 10.0)
-    if duration < dt:
-        raise SceneError("duration", data.get("duration"), f"must be at least one step (solver.dt = {dt:g} s)")
-    every = _integer(output.get("every", 1), "output.every", 1, 10_000_000)
-    output_interval = dt * every
-    vibrometer_settings = _vibrometer(effects, given, 1.0 / output_interval)
 
-    # Record what was validated, with defaults filled in, so a saved scene reproduces the run.
+def _recorded(data: dict, effects_raw: list[str], default_solver: Solver, every: int, measured: Any,  # noqa: ANN401
+              values: dict[str, float], vibrometer_settings: Any) -> dict:  # noqa: ANN401  # fmt: skip
+    """What was validated, with defaults filled in, as a scene mapping: a saved scene reproduces the run."""
+    effects = frozenset(effects_raw)
     raw = copy.deepcopy(data)
     raw["effects"] = list(effects_raw)
-    raw.setdefault("solver", {}).update({"method": default_solver.method, "dt": dt})
+    raw.setdefault("solver", {}).update({"method": default_solver.method, "dt": default_solver.dt})
     if default_solver.method in ADAPTIVE_METHODS:
         raw["solver"]["rtol"] = default_solver.rtol
     raw.setdefault("output", {})["every"] = every
@@ -500,42 +545,19 @@ def scene_from_dict(data: Mapping[str, Any], folder: str | Path | None = None) -
     if data.get("calibration") is not None and not isinstance(data["calibration"], dict):
         raise SceneError("calibration", data["calibration"], "is the provenance granchain calibrate writes: a mapping")
     if "contact_damping" in effects:
-        raw["damping"] = damping
+        raw["damping"] = values["damping"]
     if "precompression" in effects:
-        raw["precompression"] = precompression
+        raw["precompression"] = values["precompression"]
     if "horn_resonance" in effects:
-        raw["horn"]["q_factor"] = q_factor
+        raw["horn"]["q_factor"] = values["q_factor"]
     if "holder_friction" in effects:
-        raw["holder"] = {"drag": holder_drag, "friction": holder_friction, "slip_velocity": slip_velocity}
+        raw["holder"] = {"drag": values["holder_drag"], "friction": values["holder_friction"],
+                         "slip_velocity": values["slip_velocity"]}  # fmt: skip
     for effect, keys in EFFECTS.items():
         if effect.startswith("vibrometer_") and effect in effects:
             for key in keys:
                 raw.setdefault("vibrometer", {})[key.split(".", 1)[1]] = getattr(vibrometer_settings, key.split(".")[1])
-
-    return Scene(
-        name=name,
-        spheres=spheres,
-        radius=radius,
-        sphere_material=sphere_material,
-        horn_material=horn_material,
-        wall_material=wall_material,
-        drive=ToneBurst(frequency, cycles, amplitude),
-        effects=effects,
-        precompression=precompression,
-        damping=damping,
-        q_factor=q_factor,
-        resonance_frequency=resonance_frequency,
-        duration=duration,
-        output_interval=output_interval,
-        vibrometer=vibrometer_settings,
-        drive_start=start,
-        measured=measured,
-        holder_drag=holder_drag,
-        holder_friction=holder_friction,
-        slip_velocity=slip_velocity,
-        default_solver=default_solver,
-        raw=raw,
-    )
+    return raw
 
 
 #: Keys of horn.drive that only the model drive (the tone burst) has.
