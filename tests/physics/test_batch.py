@@ -1,0 +1,51 @@
+"""The batch kernel: many scenes in one call, bit for bit `simulate` scene by scene, resumable from the states it
+returns (the ensemble of a twin advances its members window by window)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from granchain_ros.physics import ChainStepper, load_scene, simulate
+from granchain_ros.physics.batch import BatchState, simulate_batch
+
+
+def _plastic(duration: float, amplitude: float) -> object:
+    return load_scene("paper-6-plastic", {"duration": duration, "horn.drive.amplitude": amplitude})
+
+
+def test_a_batch_of_scenes_that_end_at_different_times_equals_simulate_and_ends_in_their_last_states():
+    scenes = [_plastic(d, a) for d, a in ((30e-6, 1.9e-6), (12e-6, 2.4e-6), (21e-6, 1.2e-6))]
+    for scene, out in zip(scenes, simulate_batch(scenes), strict=True):
+        r = simulate(scene)
+        np.testing.assert_array_equal(out.output, r.output)
+        np.testing.assert_array_equal(out.first_v, r.v[:, 0])
+        np.testing.assert_array_equal(out.t, r.t)
+        np.testing.assert_array_equal(out.state.u, r.u[-1])
+        np.testing.assert_array_equal(out.state.v, r.v[-1])
+        assert out.finite and out.state.step == scene.time_grid().steps
+
+
+def test_a_batch_resumed_from_the_states_it_returned_equals_the_whole_run_bit_for_bit():
+    """Plastic scenes (their contacts yield: the history is state too), cut at 10 us and resumed to 25 us."""
+    whole = [_plastic(25e-6, a) for a in (1.9e-6, 2.6e-6)]
+    first = simulate_batch([s.replaced({"duration": 10e-6}) for s in whole])
+    assert any((o.state.plastic_history[0] > 0).any() for o in first)
+    rest = simulate_batch(whole, states=[o.state for o in first])
+    for scene, a, b, w in zip(whole, first, rest, simulate_batch(whole), strict=True):
+        np.testing.assert_array_equal(np.concatenate([a.output, b.output[1:]]), w.output)
+        np.testing.assert_array_equal(b.state.plastic_history, w.state.plastic_history)
+        assert b.t[0] == a.t[-1] and b.state.step == scene.time_grid().steps
+
+
+def test_a_state_given_without_accelerations_starts_as_the_stepper_does_and_a_wrong_step_is_refused():
+    """Velocities alone (no accelerations): the kernel computes them from the forces, as `ChainStepper` starts."""
+    scene = load_scene("paper-3", {"duration": 5e-6})
+    n, v0 = scene.spheres, np.array([0.1, -0.05, 0.02])
+    (out,) = simulate_batch([scene], states=[BatchState(np.zeros(n), v0, None, None, 0)])
+    stepper = ChainStepper(scene, initial_velocity=v0)
+    block = stepper.advance_drive(scene.drive_schedule(), scene.time_grid().steps)
+    np.testing.assert_array_equal(out.output, block.v[:, -1])
+    np.testing.assert_array_equal(out.first_v, block.v[:, 0])
+    with pytest.raises(ValueError, match="output sample"):
+        simulate_batch([scene], states=[BatchState(np.zeros(n), np.zeros(n), None, None, 3)])
