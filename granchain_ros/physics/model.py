@@ -5,11 +5,16 @@ precompression 2, nontensile_damping 4, plasticity 8, holder_friction 16). Every
 first argument, `effects`, and tests its bits (`if effects & PLASTICITY:`). A method's compiled entry point is a
 closure that holds the code as a constant, so numba types the code as a literal and compiles each function
 here once per effect set, with the literal folded into a constant: LLVM then drops the code of every effect
-that is off (tests/test_effects.py reads the machine code to check it). Nothing is inlined at numba's IR level:
-these are ordinary compiled functions, called normally (LLVM inlines the small ones into their loops), so the
-drive, the dense output and the step control, which do not depend on the effects, are compiled once for all
-effect sets. (IR-level `inline="always"` copies a callee's IR into every call site before anything is pruned:
-the adaptive kernels had grown to ~1000 statements and a minute of compiling per effect set.)
+that is off (tests/physics/test_effects.py reads the machine code to check it).
+
+What is inlined at numba's IR level, and why (docs/methods.md): only the small leaves of the hot loops,
+`contact_force` and `holder_force` (numba's calls between compiled functions are not inlined by LLVM and
+cost 10-100 ns each: verlet ran 2x and dopri5 6x slower with them called). `contact_forces`,
+`accelerations`, `derivative_at_tip` and `derivative` are ordinary compiled functions, one per effect set,
+called by every method; the drive, the dense output and the step control do not depend on the effects and
+are compiled once for all of them. (IR-level `inline="always"` copies a callee's IR into every call site
+before anything is pruned: inlined everywhere, the adaptive kernels had grown to ~1000 statements and a
+minute of compiling per effect set.)
 
 `contact_force` is the one place a contact's force is computed and `holder_force` the one place of the
 holder's: a new effect is one bit in KERNEL_EFFECTS and its term there; no method changes.

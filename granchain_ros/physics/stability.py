@@ -15,7 +15,7 @@ yield: larger), and the stiffness of the unloading from it, 1.5 k_p (delta* - de
 slope of the regularised Coulomb force). Velocity Verlet, whose velocity-dependent forces use the
 predicted velocity v_n + dt a_n, is stable for dt gamma < 1 on pure drag and for
 dt (w_max + 2 gamma) < 2 on the damped oscillator x'' = -w^2 x - gamma x' (its amplification matrix,
-tests/test_effects.py); RK4 for dt (w_max + gamma) < 2.78. The limit is dt < bound / (w_max +
+tests/physics/test_effects.py); RK4 for dt (w_max + gamma) < 2.78. The limit is dt < bound / (w_max +
 DRAG_WEIGHT gamma).
 
 Hertz range. Hertz's law assumes small strains and elastic material: a run whose overlap

@@ -11,7 +11,7 @@ and G. Wanner, Solving Ordinary Differential Equations I, 2nd ed., Springer 1993
 and II.10 give it and Hairer's dop853.f implements it: 12 stages of an 8th-order step, a
 5th-order error estimate corrected by a 3rd-order one, and three more stages for the
 7th-order dense output. The decimal values below are those of dop853.f (as scipy's
-_ivp/dop853_coefficients.py also transcribes them; tests/test_integrators.py checks that
+_ivp/dop853_coefficients.py also transcribes them; tests/physics/test_integrators.py checks that
 the two transcriptions agree and that the order conditions hold).
 
 Layout (0-based stages): C[s] the nodes, A[s, r] the coupling weights, B the weights of the

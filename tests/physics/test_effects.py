@@ -257,3 +257,27 @@ def test_the_batch_kernel_carries_each_scenes_plastic_history():
         np.testing.assert_array_equal(batch.first_v, r.v[:, 0])
     elastic = simulate(scenes[1].replaced({"effects": [e for e in ALL_SET if e != "plasticity"]}))
     assert np.abs(elastic.output - simulate(scenes[1]).output).max() > 1e-3
+
+
+# ----------------------------------------------------------------------------- effects off are compiled out
+
+
+def test_an_effect_that_is_off_is_not_in_the_machine_code():
+    """The model's functions are specialised to the effect-set code (a literal of the caller): the holder's tanh
+    and the plastic law are in the machine code only of an effect set that has them."""
+    from numba import njit
+
+    from granchain_ros.physics.model import contact_force, holder_force
+
+    def machine_code(effects):  # noqa: ANN001, ANN202
+        @njit(error_model="numpy")  # not cached: the machine code of a cached function cannot be inspected
+        def forces(d, v, plastic):  # noqa: ANN001, ANN202
+            f = contact_force(effects, d, v, 1e10, 0.0, 0.32, plastic, 0, True)
+            return f + holder_force(effects, v, 0.01, 0.001, 1e4)
+
+        forces(1e-9, 0.1, np.zeros((6, 1)))
+        return next(iter(forces.inspect_asm().values()))
+
+    bare, full = machine_code(EffectSet().code), machine_code(EffectSet(True, True, True, True, True).code)
+    assert "tanh" in full and "tanh" not in bare
+    assert "plastic_force" in full and "plastic_force" not in bare
