@@ -9,34 +9,53 @@ from collections.abc import Callable
 import numpy as np
 from numba import njit
 
+from ...physics.drive import drive_steps
+
 #: Where a benchmark writes its Markdown lines.
 Emit = Callable[[str], None]
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def reference_loop(u, v, a, force, horn_u, horn_v, k, d0, lam, inv_m, dt):  # noqa: ANN001, ANN201
-    """The yardstick: the paper's Eq. 2 with damping and precompression as one plain scalar loop.
+#: Steps whose tip the plain loop evaluates at a time (as the kernels do: the buffers stay in L1).
+_TIP_CHUNK = 512
 
-    No output, no effect switches; one force evaluation per step.
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def reference_loop(u, v, a, force, schedule, steps, k, d0, lam, inv_m, dt):  # noqa: ANN001, ANN201
+    """The yardstick: the tightest scalar loop of the same physics, the paper's Eq. 2 with damping and
+    precompression, velocity Verlet from rest.
+
+    Per step one fused pass over the chain (sphere j's new position, contact j's force, then sphere j-1's new
+    acceleration and velocity), the damping on the predicted velocity; the tip from the drive's closed form,
+    computed in the loop a chunk of steps at a time (`drive.drive_steps`, the cheapest exact evaluation);
+    no output, no effect switches, no state kept between calls.
     """
     n = u.shape[0]
-    for s in range(horn_u.shape[0]):
-        for i in range(n):
-            u[i] += dt * v[i] + 0.5 * dt * dt * a[i]
-        for j in range(n + 1):
-            left_u = horn_u[s] if j == 0 else u[j - 1]
-            left_v = horn_v[s] if j == 0 else v[j - 1] + dt * a[j - 1]
-            right_u = 0.0 if j == n else u[j]
-            right_v = 0.0 if j == n else v[j] + dt * a[j]
-            d = d0[j] + left_u - right_u
-            if d > 0.0:
-                force[j] = k[j] * d * math.sqrt(d) + lam * (left_v - right_v)
-            else:
-                force[j] = 0.0
-        for i in range(n):
-            a_new = (force[i] - force[i + 1]) * inv_m
-            v[i] += 0.5 * dt * (a[i] + a_new)
-            a[i] = a_new
+    half_dt, half_dt2 = 0.5 * dt, 0.5 * dt * dt
+    horn_u, horn_v = np.empty(_TIP_CHUNK), np.empty(_TIP_CHUNK)
+    done = 0
+    while done < steps:
+        count = min(_TIP_CHUNK, steps - done)
+        drive_steps(schedule, dt, done + 1, count, horn_u, horn_v)
+        for s in range(count):
+            u_left = u[0] + dt * v[0] + half_dt2 * a[0]
+            p_left = v[0] + dt * a[0]
+            u[0] = u_left
+            d = d0[0] + horn_u[s] - u_left
+            f_left = k[0] * d * math.sqrt(d) + lam * (horn_v[s] - p_left) if d > 0.0 else 0.0
+            for j in range(1, n + 1):
+                if j < n:
+                    uj = u[j] + dt * v[j] + half_dt2 * a[j]
+                    pj = v[j] + dt * a[j]
+                    u[j] = uj
+                else:
+                    uj, pj = 0.0, 0.0
+                d = d0[j] + u_left - uj
+                f = k[j] * d * math.sqrt(d) + lam * (p_left - pj) if d > 0.0 else 0.0
+                a_new = (f_left - f) * inv_m
+                v[j - 1] += half_dt * (a[j - 1] + a_new)
+                a[j - 1] = a_new
+                u_left, p_left, f_left = uj, pj, f
+        done += count
 
 
 def best_time(fn: Callable[[], None], repeats: int) -> float:

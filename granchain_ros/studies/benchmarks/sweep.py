@@ -9,7 +9,6 @@ import numpy as np
 from ...physics import load_scene, simulate
 from ...physics.contact import chain_constants
 from ...physics.scene import Scene
-from ...physics.simulate import horn_steps
 from .common import Emit, ratio_of, reference_loop, timed_rounds
 
 #: Batch against one scene at a time per core, and the batch kernel against the plain loop (issue 16's goals).
@@ -22,14 +21,13 @@ def _plain_loop(scenes: list[Scene]) -> Callable[[], None]:
     loops = []
     for scene in scenes:
         c, grid = chain_constants(scene), scene.time_grid()
-        hu, hv = horn_steps(scene.horn().tip_motion, grid.dt, 1, grid.steps)
-        loops.append((scene.spheres, hu, hv, c, grid.dt))
+        loops.append((scene.spheres, scene.drive_schedule(), grid.steps, c, grid.dt))
 
     def plain_loop() -> None:
-        for n, hu, hv, c, dt in loops:
+        for n, schedule, steps, c, dt in loops:
             z = np.zeros(n)
-            reference_loop(z.copy(), z.copy(), z.copy(), np.zeros(n + 1), hu, hv, c.stiffness, c.static_overlap,
-                           c.damping, 1.0 / c.mass, dt)  # fmt: skip
+            reference_loop(z.copy(), z.copy(), z.copy(), np.zeros(n + 1), schedule, steps, c.stiffness,
+                           c.static_overlap, c.damping, 1.0 / c.mass, dt)  # fmt: skip
 
     return plain_loop
 

@@ -31,21 +31,12 @@ def _throughput_row(n: int, rounds: int, sphere_steps: float) -> dict:
     def run_simulate() -> None:
         simulate(run)
 
+    schedule = scene.drive_schedule()
+
     def run_reference() -> None:
         z = np.zeros(n)
-        reference_loop(
-            z.copy(),
-            z.copy(),
-            z.copy(),
-            np.zeros(n + 1),
-            hu,
-            hv,
-            c.stiffness,
-            c.static_overlap,
-            c.damping,
-            1.0 / c.mass,
-            dt,
-        )
+        reference_loop(z.copy(), z.copy(), z.copy(), np.zeros(n + 1), schedule, steps, c.stiffness, c.static_overlap,
+                       c.damping, 1.0 / c.mass, dt)  # fmt: skip
 
     times = timed_rounds({"kernel": run_kernel, "simulate": run_simulate, "plain": run_reference}, rounds)
     per = 1e9 / (steps * n)
@@ -67,9 +58,10 @@ def throughput(
     rows = []
     emit("ns per sphere-step, velocity Verlet, paper-6 physics (contact_damping, precompression, horn_resonance), no")
     emit("output. `simulate`: the whole call (checks, stepper, the drive's closed form evaluated in the kernel, the")
-    emit("result); kernel: `ChainStepper.advance` fed precomputed tip arrays; plain loop: `bench.reference_loop`, the")
-    emit(f"same physics as one scalar numba loop over precomputed tip arrays. Timed in turn, {repeats} rounds after a")
-    emit("warm-up: minimum times, and in brackets the lowest and highest ratio of a single round.")
+    emit("result); kernel: `ChainStepper.advance` fed precomputed tip arrays; plain loop: `benchmarks.common.")
+    emit("reference_loop`, the tightest scalar numba loop of the same physics (one fused pass per step, the drive's")
+    emit(f"closed form computed in the loop, no output). Timed in turn, {repeats} rounds after a warm-up: minimum")
+    emit("times, and in brackets the lowest and highest ratio of a single round.")
     emit("")
     emit("| N | steps | simulate | kernel | plain loop | simulate / plain | kernel / plain | goal |")
     emit("|---|---|---|---|---|---|---|---|")
