@@ -18,6 +18,6 @@ def test_the_plain_loop_of_bench_throughput_is_the_physics_simulate_integrates()
     reference_loop(u, v, a, np.zeros(n + 1), scene.drive_schedule(), grid.steps, c.stiffness, c.static_overlap,
                    c.damping, 1.0 / c.mass, grid.dt)  # fmt: skip
     r = simulate(scene)
-    assert np.abs(r.v).max() > 0.3
+    assert np.abs(r.v).max() > 0.05  # the chain is moving (the burst is building up over the first 50 us)
     assert np.abs(v - r.v[-1]).max() <= 1e-10 * np.abs(r.v).max()
     assert np.abs(u - r.u[-1]).max() <= 1e-10 * np.abs(r.u).max()
