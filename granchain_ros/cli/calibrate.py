@@ -10,7 +10,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..base.errors import FileError, OptionError
-from ..io.records import INSTRUMENTS_METADATA
 from .common import add_dask_arguments, held_outputs, overrides, positive_float
 
 if TYPE_CHECKING:
@@ -252,6 +251,7 @@ def _drive_gain(args: argparse.Namespace) -> int:
     import yaml
 
     from ..analysis.calibration.drive_gain import fit_drive_gain
+    from ..io.records import INSTRUMENTS_METADATA
 
     record, base = _record_and_base(args)
     info = record.metadata.get(INSTRUMENTS_METADATA)
