@@ -25,7 +25,8 @@ def reference_loop(u, v, a, force, schedule, steps, k, d0, lam, inv_m, dt):  # n
     precompression, velocity Verlet from rest.
 
     Per step one fused pass over the chain (sphere j's new position, contact j's force, then sphere j-1's new
-    acceleration and velocity), the damping on the predicted velocity; the tip from the drive's closed form,
+    acceleration and velocity), branch-free (the force of an open contact is a select, so the pass vectorises
+    where it can), the damping on the predicted velocity; the tip from the drive's closed form,
     computed in the loop a chunk of steps at a time (`drive.drive_steps`, the cheapest exact evaluation);
     no output, no effect switches, no state kept between calls.
     """
@@ -37,24 +38,26 @@ def reference_loop(u, v, a, force, schedule, steps, k, d0, lam, inv_m, dt):  # n
         count = min(_TIP_CHUNK, steps - done)
         drive_steps(schedule, dt, done + 1, count, horn_u, horn_v)
         for s in range(count):
-            u_left = u[0] + dt * v[0] + half_dt2 * a[0]
+            u_left = u[0] + (dt * v[0] + half_dt2 * a[0])
             p_left = v[0] + dt * a[0]
             u[0] = u_left
-            d = d0[0] + horn_u[s] - u_left
-            f_left = k[0] * d * math.sqrt(d) + lam * (horn_v[s] - p_left) if d > 0.0 else 0.0
-            for j in range(1, n + 1):
-                if j < n:
-                    uj = u[j] + dt * v[j] + half_dt2 * a[j]
-                    pj = v[j] + dt * a[j]
-                    u[j] = uj
-                else:
-                    uj, pj = 0.0, 0.0
-                d = d0[j] + u_left - uj
-                f = k[j] * d * math.sqrt(d) + lam * (p_left - pj) if d > 0.0 else 0.0
+            d = max(d0[0] + horn_u[s] - u_left, 0.0)
+            f_left = k[0] * d * math.sqrt(d) + lam * (horn_v[s] - p_left) * (1.0 if d > 0.0 else 0.0)
+            for j in range(1, n):
+                uj = u[j] + (dt * v[j] + half_dt2 * a[j])
+                pj = v[j] + dt * a[j]
+                u[j] = uj
+                d = max(d0[j] + u_left - uj, 0.0)
+                f = k[j] * d * math.sqrt(d) + lam * (p_left - pj) * (1.0 if d > 0.0 else 0.0)
                 a_new = (f_left - f) * inv_m
                 v[j - 1] += half_dt * (a[j - 1] + a_new)
                 a[j - 1] = a_new
                 u_left, p_left, f_left = uj, pj, f
+            d = max(d0[n] + u_left, 0.0)  # the wall
+            f = k[n] * d * math.sqrt(d) + lam * p_left * (1.0 if d > 0.0 else 0.0)
+            a_new = (f_left - f) * inv_m
+            v[n - 1] += half_dt * (a[n - 1] + a_new)
+            a[n - 1] = a_new
         done += count
 
 
