@@ -9,13 +9,19 @@ import pytest
 from granchain_ros.physics import ChainStepper, load_scene, simulate
 from granchain_ros.physics.batch import BatchState, simulate_batch
 
+#: Every kernel effect on, plasticity included (the effect set tests/physics/test_effects.py compiles its batch kernel
+#: for: one compile serves both files).
+ALL_SET = ["contact_damping", "precompression", "nontensile_damping", "plasticity", "holder_friction"]
+
 
 def _plastic(duration: float, amplitude: float) -> object:
-    return load_scene("paper-6-plastic", {"duration": duration, "horn.drive.amplitude": amplitude})
+    """paper-6 with every effect; at these tip amplitudes its contacts yield."""
+    return load_scene("paper-6", {"effects": ALL_SET, "horn.q_factor": None, "holder.drag": 0.01, "duration": duration,
+                                  "horn.drive.amplitude": amplitude})  # fmt: skip
 
 
 def test_a_batch_of_scenes_that_end_at_different_times_equals_simulate_and_ends_in_their_last_states():
-    scenes = [_plastic(d, a) for d, a in ((30e-6, 1.9e-6), (12e-6, 2.4e-6), (21e-6, 1.2e-6))]
+    scenes = [_plastic(d, a) for d, a in ((30e-6, 3.0e-6), (12e-6, 2.4e-6), (21e-6, 1.2e-6))]
     for scene, out in zip(scenes, simulate_batch(scenes), strict=True):
         r = simulate(scene)
         np.testing.assert_array_equal(out.output, r.output)
@@ -28,9 +34,9 @@ def test_a_batch_of_scenes_that_end_at_different_times_equals_simulate_and_ends_
 
 def test_a_batch_resumed_from_the_states_it_returned_equals_the_whole_run_bit_for_bit():
     """Plastic scenes (their contacts yield: the history is state too), cut at 10 us and resumed to 25 us."""
-    whole = [_plastic(25e-6, a) for a in (1.9e-6, 2.6e-6)]
+    whole = [_plastic(25e-6, a) for a in (2.6e-6, 3.0e-6)]
     first = simulate_batch([s.replaced({"duration": 10e-6}) for s in whole])
-    assert any((o.state.plastic_history[0] > 0).any() for o in first)
+    assert all((o.state.plastic_history[2] > 0).any() for o in first)  # a residual overlap: the contacts yielded
     rest = simulate_batch(whole, states=[o.state for o in first])
     for scene, a, b, w in zip(whole, first, rest, simulate_batch(whole), strict=True):
         np.testing.assert_array_equal(np.concatenate([a.output, b.output[1:]]), w.output)
