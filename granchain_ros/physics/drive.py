@@ -179,9 +179,16 @@ def tip_coefficients(horn: Horn) -> np.ndarray:
 
 def tip_at(t: float, c: np.ndarray) -> tuple[float, float]:
     """Horn tip (displacement [m], velocity [m/s]) at time t [s] of one burst starting at t = 0 (`tip_coefficients`):
-    the compiled `drive_at` of a one-burst schedule that never ends (the one closed form, compiled once)."""
-    schedule = np.concatenate([[0.0, np.inf], np.asarray(c, dtype=float)])[None, :]
-    x, v = schedule_motion(schedule, np.array([t], dtype=float))
+    the drive of a one-burst schedule that never ends, at t (`tip_at_time`)."""
+    return tip_at_time(np.concatenate([[0.0, np.inf], np.asarray(c, dtype=float)])[None, :], t)
+
+
+def tip_at_time(schedule: np.ndarray, t: float) -> tuple[float, float]:
+    """Tip (displacement [m], velocity [m/s]) of a schedule at one time t [s], by `drive_steps` (one step of
+    length t): the numbers `drive_at` gives, from the closed form the Verlet kernels compile anyway, so a Verlet
+    run compiles no other (`drive_at` with its branches costs 1.7 s of a first call)."""
+    x, v = np.empty(1), np.empty(1)
+    drive_steps(np.ascontiguousarray(schedule, dtype=float), float(t), 1, 1, x, v)
     return float(x[0]), float(v[0])
 
 

@@ -21,7 +21,7 @@ from numba import njit
 
 from ...base.errors import SceneError, SimulationError
 from ..contact import MAX_OVERLAP, ChainConstants, chain_constants
-from ..drive import Horn, HornDrive, as_schedule, drive_steps, schedule_motion
+from ..drive import Horn, HornDrive, as_schedule, drive_steps, schedule_motion, tip_at_time
 from ..model import EffectSet, accelerations, contact_force, contact_forces, holder_force
 from ..scene import Scene
 from ..solver import Solver, TimeGrid
@@ -271,8 +271,7 @@ class ChainStepper:
         schedule = as_schedule(drive)
         pieces = []
         if not self.started:
-            u0, v0 = schedule_motion(schedule, np.array([self.time]))
-            pieces.append(self.start(u0[0], v0[0]))
+            pieces.append(self.start(*tip_at_time(schedule, self.time)))
         if steps > 0:
             count = self.output_samples(steps)
             if out is None:
