@@ -229,3 +229,25 @@ def plot(t: np.ndarray, input_v: np.ndarray, output_v: np.ndarray, path: str, ti
 
     written = waveform_and_spectrum(t, input_v, output_v, path, title=title, drive_frequency=scene.drive.frequency)
     print(f"wrote {written}")
+
+
+def add_foxglove_arguments(p: argparse.ArgumentParser) -> None:
+    """--foxglove [HOST:]PORT and --foxglove-wait (run, replay, ingest; nodes/foxglove.py)."""
+    p.add_argument("--foxglove", nargs="?", const="127.0.0.1:8765", metavar="[HOST:]PORT",
+                   help="serve the graph's topics live to Foxglove (foxglove-sdk WebSocket server; default "
+                   "127.0.0.1:8765; another host only when given)")  # fmt: skip
+    p.add_argument("--foxglove-wait", action="store_true",
+                   help="with --foxglove: hold the burst until a Foxglove client has subscribed")  # fmt: skip
+
+
+def foxglove_options(args: argparse.Namespace) -> dict | None:
+    """The bridge's options from --foxglove/--foxglove-wait (None without --foxglove); bad values are one line."""
+    if getattr(args, "foxglove", None) is None:
+        if getattr(args, "foxglove_wait", False):
+            raise OptionError("--foxglove-wait", True, "needs --foxglove [HOST:]PORT")
+        return None
+    from ..nodes.foxglove import parse_address
+
+    host, port = parse_address(args.foxglove)
+    return {"host": host, "port": port, "wait": bool(args.foxglove_wait),
+            "announce": lambda line: print(line, file=sys.stderr, flush=True)}  # fmt: skip

@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import argparse
 
-from .common import EXIT_INTERRUPTED, add_compression_argument, check_record_options, positive_float
+from .common import (
+    EXIT_INTERRUPTED,
+    add_compression_argument,
+    add_foxglove_arguments,
+    check_record_options,
+    foxglove_options,
+    positive_float,
+)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -16,6 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--record", metavar="NAME", help="record the published blocks (in this process): NAME.mcap one "
                    "file, another new name a bag folder")  # fmt: skip
     add_compression_argument(p)
+    add_foxglove_arguments(p)
     p.add_argument("--overwrite", action="store_true", help="with --record: replace an existing file or bag")
     p.add_argument(
         "--discoverable",
@@ -35,6 +43,7 @@ def run(args: argparse.Namespace) -> int:
     from ..nodes.sources import FileSourceNode
 
     check_record_options(args)
+    foxglove = foxglove_options(args)
 
     params = [Parameter("path", value=args.file), Parameter("sensitivity", value=float(args.sensitivity or 0.0)),
               Parameter("channel", value=args.channel or "")]  # fmt: skip
@@ -42,6 +51,7 @@ def run(args: argparse.Namespace) -> int:
         source, recorder, interrupted = play_source(
             lambda ctx: FileSourceNode(context=ctx, parameter_overrides=params), record=args.record,
             overwrite=args.overwrite, discoverable=args.discoverable, compression=args.compression,
+            foxglove=foxglove,
         )  # fmt: skip
     e = source.export
     print(f"published {e.samples} samples at {e.sample_rate:g} Hz on {', '.join(e.channels)} from {args.file}")

@@ -6,7 +6,13 @@ import argparse
 import sys
 from contextlib import nullcontext
 
-from .common import EXIT_INTERRUPTED, add_compression_argument, check_record_options
+from .common import (
+    EXIT_INTERRUPTED,
+    add_compression_argument,
+    add_foxglove_arguments,
+    check_record_options,
+    foxglove_options,
+)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -19,6 +25,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--record", metavar="NAME", help="record what is replayed (in this process): NAME.mcap one file, "
                    "another new name a bag folder")  # fmt: skip
     add_compression_argument(p)
+    add_foxglove_arguments(p)
     p.add_argument("--overwrite", action="store_true", help="with --record: replace an existing file or bag")
     p.add_argument("--namespace", default="/", metavar="NS",
                    help="republish the session's topics under this namespace (and its clock as NS/clock)")  # fmt: skip
@@ -39,6 +46,7 @@ def run(args: argparse.Namespace) -> int:
     from ..nodes.sources import ReplayNode
 
     check_record_options(args)
+    foxglove = foxglove_options(args)
     rig_arguments(args.namespace, args.ros_args)  # checked before anything starts
     stored = inspect_session(args.session, strict=False)
     params = [Parameter("path", value=args.session), Parameter("rate", value=float(args.rate)),
@@ -48,6 +56,7 @@ def run(args: argparse.Namespace) -> int:
             lambda ctx: ReplayNode(topics=args.topics, log_skipped=False, context=ctx, parameter_overrides=params),
             record=args.record, scene_yaml=stored.scene, namespace=args.namespace, ros_arguments=args.ros_args,
             overwrite=args.overwrite, discoverable=args.discoverable, compression=args.compression,
+            foxglove=foxglove,
         )  # fmt: skip
     for line in source.skipped.lines():
         print(f"granchain: {line}", file=sys.stderr)

@@ -15,9 +15,11 @@ from .common import (
     ProgressBar,
     add_compression_argument,
     add_exaggeration_argument,
+    add_foxglove_arguments,
     add_scene_arguments,
     check_record_options,
     check_run_memory,
+    foxglove_options,
     held_outputs,
     overrides,
     plot,
@@ -58,6 +60,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--rerun-spawn", action="store_true", help="open a local Rerun viewer (when installed)")
     p.add_argument("--rerun-connect", metavar="URL", help="stream to a running Rerun viewer")
     add_exaggeration_argument(p)
+    add_foxglove_arguments(p)
     p.add_argument(
         "--discoverable",
         action="store_true",
@@ -129,6 +132,7 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
         raise SceneError("solver.method", scene.default_solver.method,
                          "granchain run steps the chain node with verlet; use granchain simulate")  # fmt: skip
     check_record_options(args)
+    foxglove = foxglove_options(args)
     twin = _twin_scene(args, scene, lab)
     from ..nodes.session import rig_arguments
 
@@ -152,6 +156,7 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
             record_topics=_recorded_topics(args),
             compression=args.compression,
             twin=twin,
+            foxglove=foxglove,
         )
     signals.saving()  # from here on a signal is counted, not acted on: what the graph produced is written first
     print(

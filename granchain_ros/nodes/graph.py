@@ -166,6 +166,7 @@ def run_graph(
     record_topics: Sequence[str] = (),
     compression: str = "none",
     twin: Scene | None = None,
+    foxglove: dict | None = None,
 ) -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
@@ -190,7 +191,8 @@ def run_graph(
     channel is in `gaps` and `errors`, its samples NaN (`missing_samples`). `rerun`
     (visualiser parameters: rrd, spawn, connect, exaggeration) adds the visualiser node. `twin` (a
     verlet scene) adds the twin node (nodes/twin.py), driven by the input channel; its residual rms
-    is in the result.
+    is in the result. `foxglove` ({"host", "port", "wait", "announce"}) adds the Foxglove bridge
+    (nodes/foxglove.py) on the graph's topics; with "wait" the burst is fired once a client subscribed.
     """
     run = _Run(scene, private=not discoverable)  # private: none of the interfaces only other processes use
     arguments = rig_arguments(namespace, ros_arguments)
@@ -200,6 +202,7 @@ def run_graph(
             run.start_readers(
                 recorder_node(record, scene.to_yaml(), overwrite, record_topics, compression) if record else None,
                 visualiser_node(rerun) if rerun else None,
+                foxglove,
             )
             if run.start_rig(source_rig(scene, source, sensitivity, instruments), twin):
                 run.spin(progress)
@@ -225,6 +228,7 @@ class _Run:
         self.managed: list[ManagedNode] = []  # driven through their lifecycle, in this order
         self.instrument_nodes: list[ManagedNode] = []  # nodes on real instruments: a fault of theirs stops the run
         self.expected = Expected(0, None, [])
+        self.foxglove_wait = False  # hold the burst until a Foxglove client subscribed
 
     def add(self, rig_node: RigNode) -> Node:
         node = self.session.add(rig_node.build(self.session.context, self.private))
@@ -235,13 +239,22 @@ class _Run:
             self.instrument_nodes.append(node)
         return node
 
-    def start_readers(self, recorder: RigNode | None, visualiser: RigNode | None) -> None:
-        """The recorder first, so that it hears every message the others publish; the collector; the visualiser."""
+    def start_readers(self, recorder: RigNode | None, visualiser: RigNode | None, foxglove: dict | None) -> None:
+        """The recorder first, so that it hears every message the others publish; the collector; the visualiser;
+        the Foxglove bridge."""
         if recorder is not None:
             self.add(recorder)
         self.collector = self.session.add(Collector(context=self.session.context, private=self.private))
         if visualiser is not None:
             self.add(visualiser).describe(self.scene.name, self.scene.spheres)
+        if foxglove is not None:
+            from .foxglove import FoxgloveBridge
+            from .recorder import GRAPH_TOPICS
+
+            self.foxglove_wait = bool(foxglove.get("wait"))
+            self.nodes["foxglove"] = self.session.add(FoxgloveBridge(
+                dict(GRAPH_TOPICS), host=foxglove["host"], port=foxglove["port"], private=self.private,
+                announce=foxglove.get("announce"), context=self.session.context))  # fmt: skip
 
     def start_rig(self, rig: SourceRig, twin: Scene | None) -> bool:
         """Make the source's nodes, the spectrum and the twin; take the managed nodes through configure and
@@ -255,7 +268,11 @@ class _Run:
             self.add(twin_node(twin))
         started_ok = _drive(self.managed, ("configure", "activate"), self.collector.errors)
         generator = self.nodes.get("function_generator")
-        if started_ok and generator is not None:
+        if started_ok and self.foxglove_wait:
+            from .foxglove import wait_for_client
+
+            wait_for_client(self.nodes["foxglove"], self.session.executor, self.session.stop)
+        if started_ok and generator is not None and not self.session.stop.is_set():
             generator.fire(0.0)
         self.marks["fired"] = time.perf_counter()
         return started_ok

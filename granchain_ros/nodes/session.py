@@ -159,6 +159,7 @@ def play_source(
     ros_arguments: Sequence[str] = (),
     overwrite: bool = False,
     compression: str = "none",
+    foxglove: dict | None = None,
 ) -> tuple[Node, RecorderNode | None, bool]:
     """Run one source node (a replay or a file source) until it is done or Ctrl-C; optionally record.
 
@@ -166,7 +167,9 @@ def play_source(
     recorder) never mix their streams; with `discoverable` the source feeds nodes in other
     processes on this machine. `namespace` and `ros_arguments` as for `run_graph`; `record`,
     `overwrite` and `compression` as for `run_graph` too: the recorder records what a replay
-    republishes (every topic of it), or the rig's topics a lab keeps. Returns (source, recorder, interrupted).
+    republishes (every topic of it), or the rig's topics a lab keeps. `foxglove` (as for `run_graph`) adds the
+    Foxglove bridge on the source's topics; with "wait" the source starts once a client subscribed.
+    Returns (source, recorder, interrupted).
     """
     with ros_session(discoverable, log_level, rig_arguments(namespace, ros_arguments)) as session:
         # The source first (it publishes only once spun), so the recorder can take the topics it republishes.
@@ -180,6 +183,19 @@ def play_source(
                 source.destroy_node()
                 raise
             session.add(recorder)
+        if foxglove is not None:
+            from .foxglove import FoxgloveBridge, publisher_topics, wait_for_client
+
+            try:
+                types, offered = publisher_topics(source)
+                bridge = session.add(FoxgloveBridge(types, offered, host=foxglove["host"], port=foxglove["port"],
+                                                    private=not discoverable, announce=foxglove.get("announce"),
+                                                    context=session.context))  # fmt: skip
+            except BaseException:
+                source.destroy_node()
+                raise
+            if foxglove.get("wait"):
+                wait_for_client(bridge, session.executor, session.stop)
         session.add(source)
         while not session.stop.is_set() and not source.done:
             session.executor.spin_once(timeout_sec=0.01)
