@@ -31,7 +31,7 @@ import numpy as np
 from ..base.errors import FileError
 from ..base.text_files import decode_text, read_bytes
 
-FORMATS = (".csv", ".txt", ".uff", ".unv", ".wav", ".npz", ".mat")
+FORMATS = (".csv", ".txt", ".uff", ".unv", ".wav", ".npz", ".mat", ".h5", ".hdf5", ".parquet")
 
 
 class ExportError(FileError):
@@ -243,6 +243,29 @@ def _read_mat(path: Path) -> Export:
     return _read_arrays(path, {k: v for k, v in data.items() if not k.startswith("__")})
 
 
+def _read_h5(path: Path) -> Export:
+    """HDF5 (what `granchain export --format h5` writes): root datasets t and input/output (or v)."""
+    import h5py
+
+    try:
+        with h5py.File(path, "r") as f:
+            arrays = {k: f[k][()] for k in f if isinstance(f[k], h5py.Dataset)}
+    except Exception as exc:
+        raise _fail(path, f"is not a readable HDF5 file ({_one_line(exc)})") from None
+    return _read_arrays(path, arrays)
+
+
+def _read_parquet(path: Path) -> Export:
+    """Parquet (what `granchain export --format parquet` writes): columns t and input/output (or v)."""
+    import pyarrow.parquet as pq
+
+    try:
+        table = pq.read_table(path)
+    except Exception as exc:
+        raise _fail(path, f"is not a readable Parquet file ({_one_line(exc)})") from None
+    return _read_arrays(path, {k: table.column(k).to_numpy() for k in table.column_names})
+
+
 def _read_wav(path: Path, sensitivity: float | None) -> Export:
     from scipy.io import wavfile
 
@@ -358,6 +381,10 @@ def read_export(path: str | Path, sensitivity: float | None = None) -> Export:
         export = _read_npz(path)
     elif suffix == ".mat":
         export = _read_mat(path)
+    elif suffix in (".h5", ".hdf5"):
+        export = _read_h5(path)
+    elif suffix == ".parquet":
+        export = _read_parquet(path)
     elif suffix == ".wav":
         return _read_wav(path, sensitivity)
     elif suffix in (".uff", ".unv"):
