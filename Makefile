@@ -45,7 +45,12 @@ lint: setup
 	$(BIN)/ruff check granchain_ros tests
 	$(BIN)/ruff format --check granchain_ros tests
 
-test: setup lint
+# Foxglove's own JavaScript client for tests/nodes/test_foxglove.py, from its committed package-lock.json.
+FOXGLOVE_CLIENT := tests/foxglove_client
+$(FOXGLOVE_CLIENT)/node_modules/.package-lock.json: $(FOXGLOVE_CLIENT)/package-lock.json
+	cd $(FOXGLOVE_CLIENT) && npm ci --no-audit --no-fund --silent
+
+test: setup lint $(FOXGLOVE_CLIENT)/node_modules/.package-lock.json
 	$(BIN)/python -m pytest -q --durations=15
 
 test-hard: setup

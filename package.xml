@@ -23,6 +23,8 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-h5py</exec_depend>
+  <!-- foxglove-sdk (the Foxglove WebSocket server of --foxglove) has no rosdep key: pip, requirements.txt -->
 
   <test_depend>python3-pytest</test_depend>
 
