@@ -73,7 +73,7 @@ BENCHMARKS: tuple[Benchmark, ...] = (
     Benchmark("throughput", "ns per sphere-step of the chain kernel against a plain scalar loop",
               _throughput_arguments, 5,
               lambda a, emit: _module("throughput").throughput(sizes=a.sizes, repeats=a.repeats, emit=emit)),
-    Benchmark("pipeline", "granchain run (the node graph) against granchain simulate, and --rerun",
+    Benchmark("pipeline", "granchain run (the node graph) against granchain simulate, --rerun and --foxglove",
               _pipeline_arguments, 3,
               lambda a, emit: _module("pipeline").pipeline(a.scene, a.repeats, a.duration, emit=emit)),
     Benchmark("accuracy", "work-precision of every integrator against the reference", _accuracy_arguments, 3,

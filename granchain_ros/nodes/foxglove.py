@@ -14,11 +14,12 @@ each WaveformBlock topic also has a JSON channel `TOPIC/trace` (schema `TRACE_SC
 message `{"velocity": v}` per sample at `TRACE_RATE` (every k-th sample of the block), logged at
 the sample's own time. Those are plotted as `/vibrometer/output/velocity/trace.velocity`.
 
-Costs: a message is only passed on when a client subscribed to its channel (`has_sinks`); with
-nobody connected the callback returns at once. The SDK never blocks the caller: each client has
-a queue of `BACKLOG` messages, and past it the oldest data message is dropped (the SDK counts no
-drops that Python can read: a client sees them as a jump in a block's `sequence`); a client whose
-control queue fills is disconnected. The recording is a separate reader and is never touched.
+Costs: nothing is read from ROS until a client subscribes to a channel; then that topic is (and
+/clock, for the time), and a message is passed on while a client is subscribed (`has_sinks`).
+The SDK never blocks the caller: each client has a queue of `BACKLOG` messages, and past it the
+oldest data message is dropped (the SDK counts no drops that Python can read: a client sees them
+as a jump in a block's `sequence`); a client whose control queue fills is disconnected. The
+recording is a separate reader and is never touched.
 
 `wait`: `subscribed` is set once a client subscribed to a channel; `granchain run` holds the
 burst (replay and ingest their first message) until then.
@@ -32,6 +33,8 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
+from rclpy.clock import Clock as RosClock
+from rclpy.clock import ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
@@ -43,6 +46,8 @@ DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
 #: Messages queued per client before the SDK drops the oldest (foxglove-sdk's default is 1024).
 BACKLOG = 1024
+#: Wall seconds between looks for channels a client has newly subscribed to.
+SUBSCRIBE_PERIOD = 0.02
 #: Samples per second [Hz] of the `/trace` channels (every k-th sample of a block, k = rate / TRACE_RATE).
 TRACE_RATE = 1.0e6
 TRACE_SUFFIX = "/trace"
@@ -108,16 +113,19 @@ class FoxgloveBridge(Node):
                          **options, **kwargs)  # fmt: skip
         if private:
             unheard(self)
-        self.subscribed = threading.Event()
+        self.subscribed = threading.Event()  # set once the ROS reader of a channel a client subscribed to is made
         self.subscriptions_made = 0  # client subscriptions seen (on_subscribe)
         self.passed: dict[str, int] = {}  # messages handed to the SDK per topic (some client subscribed)
         self._fox = Context()
+        self._asked: list[str] = []  # channels clients subscribed to, not yet read from ROS (the SDK's thread adds)
+        self._lock = threading.Lock()
         bridge = self
 
         class Listener:
             def on_subscribe(self, client: Any, channel: Any) -> None:
-                bridge.subscriptions_made += 1
-                bridge.subscribed.set()
+                with bridge._lock:
+                    bridge.subscriptions_made += 1
+                    bridge._asked.append(channel.topic)
 
             def on_unsubscribe(self, client: Any, channel: Any) -> None:
                 return None
@@ -134,6 +142,8 @@ class FoxgloveBridge(Node):
         self.host, self.port = host, self.server.port
         self._channels: dict[str, Any] = {}
         self._traces: dict[str, Any] = {}
+        self._readers: dict[str, tuple[type, str, Any]] = {}  # name -> (class, type name, QoS), read when asked
+        self._reading: set[str] = set()
         schemas: dict[str, Any] = {}
         for topic, type_name in topics.items():
             name = self.resolve_topic_name(topic)
@@ -147,9 +157,27 @@ class FoxgloveBridge(Node):
                 self._traces[name] = Channel(name + TRACE_SUFFIX, schema=TRACE_SCHEMA, context=self._fox)
             self.passed[name] = 0
             qos = matching_reader_qos([(offered or {}).get(topic) or writer_qos(topic)])
-            self.create_subscription(message_class(type_name), name, self._receiver(name, type_name), qos, raw=True)
+            self._readers[name] = (message_class(type_name), type_name, qos)
+        # Nothing is read from ROS until a client subscribes: then its topic (and /clock, for the time) is, from
+        # the executor's thread (a steady timer), and stream and latched topics give it their history first.
+        self.create_timer(SUBSCRIBE_PERIOD, self._read_asked, clock=RosClock(clock_type=ClockType.STEADY_TIME))
         if announce is not None:
             announce(f"foxglove: serving {len(self._channels)} topics on ws://{self.host}:{self.port}")
+
+    def _read_asked(self) -> None:
+        with self._lock:
+            asked, self._asked = self._asked, []
+        if not asked:
+            return
+        clocks = [n for n, (_, type_name, _) in self._readers.items() if type_name == CLOCK]
+        for channel in (*clocks, *asked):
+            name = channel.removesuffix(TRACE_SUFFIX) if channel not in self._readers else channel
+            if name in self._reading or name not in self._readers:
+                continue
+            cls, type_name, qos = self._readers[name]
+            self.create_subscription(cls, name, self._receiver(name, type_name), qos, raw=True)
+            self._reading.add(name)
+        self.subscribed.set()
 
     @property
     def channels(self) -> list[str]:

@@ -1,4 +1,5 @@
-"""`granchain bench pipeline`: `granchain run` (the node graph) against `granchain simulate`, and `--rerun`."""
+"""`granchain bench pipeline`: `granchain run` (the node graph) against `granchain simulate`, `--rerun` and
+`--foxglove` (no client connected)."""
 
 from __future__ import annotations
 
@@ -12,8 +13,11 @@ import numpy as np
 from ...physics import load_scene
 from .common import Emit
 
-#: The goals of issue 16 for the node graph: in one process, run / simulate and run --rerun / run (paper-6, 600 us).
-PIPELINE_GOALS = {"run": 1.3, "rerun": 1.2}
+#: The goals of issue 16 for the node graph: in one process, run / simulate and run --rerun / run (paper-6, 600 us);
+#: of issue 26: run --foxglove (a server, nobody connected) / run.
+PIPELINE_GOALS = {"run": 1.3, "rerun": 1.2, "foxglove": 1.05}
+#: The bench's Foxglove server: this machine only, a port the OS picks (never one a user's server holds).
+BENCH_FOXGLOVE = {"host": "127.0.0.1", "port": 0}
 
 
 def _side_by_side(first: Callable[[], object], second: Callable[[], object], repeats: int) -> dict:
@@ -39,7 +43,8 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
     imports, start-up, graph set-up and teardown included), and the two paths called in this
     process (the graph's own overhead over the solve). simulate's time includes its summary
     analysis, as the graph's includes its spectrum node. Then the graph with `--rerun FILE.rrd`
-    against the same graph without, the same two ways. Prints minimum times, the ratio of the
+    against the same graph without, the same two ways, and with `--foxglove` (its server up,
+    no client connected) likewise. Prints minimum times, the ratio of the
     minima and the lowest and highest ratio of a single round, against `PIPELINE_GOALS`, and
     where the fastest in-process run spent its time (`RunResult.phases`).
     """
@@ -81,6 +86,11 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
             "commands (separate processes)": _side_by_side(command("run"), command("run", f"--rerun={rrd}"), repeats),
             "in one process": _side_by_side(graph(), graph(rerun={"rrd": rrd}), repeats),
         }
+        fox = "--foxglove=127.0.0.1:0"
+        foxglove = {
+            "commands (separate processes)": _side_by_side(command("run"), command("run", fox), repeats),
+            "in one process": _side_by_side(graph(), graph(foxglove=dict(BENCH_FOXGLOVE)), repeats),
+        }
 
     def spread(row: dict) -> str:
         return f"{row['ratio']:.2f} ({row['low']:.2f}-{row['high']:.2f})"
@@ -100,11 +110,17 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
     for label, row in cost.items():
         goal = f"<= {PIPELINE_GOALS['rerun']}" if label == "in one process" else ""
         emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
+    emit("")
+    emit("| | run [s] | run --foxglove, no client [s] | foxglove / run | goal |")
+    emit("|---|---|---|---|---|")
+    for label, row in foxglove.items():
+        goal = f"<= {PIPELINE_GOALS['foxglove']}" if label == "in one process" else ""
+        emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
     phases = rows["in one process"]["best_second"].phases
     emit("")
     emit("The fastest in-process run: " + ", ".join(f"{name} {seconds * 1e3:.0f} ms" for name, seconds in
          phases.items()) + " (start: nodes made and taken through their transitions, up to the fire; run: to the "
          "last block and the spectrum; end: draining and teardown).")  # fmt: skip
-    for row in (*rows.values(), *cost.values()):
+    for row in (*rows.values(), *cost.values(), *foxglove.values()):
         row.pop("best_second")
-    return {"graph": rows, "rerun": cost, "phases": phases}
+    return {"graph": rows, "rerun": cost, "foxglove": foxglove, "phases": phases}
