@@ -16,7 +16,7 @@ from .common import (
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("ingest", help="publish a vibrometer export as measured waveform blocks")
-    p.add_argument("file", metavar="FILE", help="CSV, UFF 58, WAV, NPZ or MAT")
+    p.add_argument("file", metavar="FILE", help="CSV, UFF 58, WAV, NPZ, MAT, HDF5 (.h5) or Parquet")
     p.add_argument("--channel", choices=["input", "output"], help="what a one-channel file is")
     p.add_argument("--sensitivity", type=positive_float, metavar="(m/s)/V",
                    help="vibrometer sensitivity (files of volts)")  # fmt: skip
