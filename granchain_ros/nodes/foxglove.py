@@ -33,8 +33,6 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
-from rclpy.clock import Clock as RosClock
-from rclpy.clock import ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
@@ -46,8 +44,6 @@ DEFAULT_HOST = "127.0.0.1"
 DEFAULT_PORT = 8765
 #: Messages queued per client before the SDK drops the oldest (foxglove-sdk's default is 1024).
 BACKLOG = 1024
-#: Wall seconds between looks for channels a client has newly subscribed to.
-SUBSCRIBE_PERIOD = 0.02
 #: Samples per second [Hz] of the `/trace` channels (every k-th sample of a block, k = rate / TRACE_RATE).
 TRACE_RATE = 1.0e6
 TRACE_SUFFIX = "/trace"
@@ -85,21 +81,23 @@ def stamp_ns(data: bytes) -> int | None:
     return sec * 1_000_000_000 + nanosec
 
 
-class FoxgloveBridge(Node):
-    """Offers `topics` ({name as this node resolves it: type name}) on a Foxglove WebSocket server.
+class FoxgloveBridge:
+    """Offers `topics` ({name as `node` resolves it: type name}) on a Foxglove WebSocket server.
 
-    Each is read with a keep-all reader matching its publisher: `offered[topic]` (a QoSProfile), or the QoS the
-    graph's nodes publish it with (`recorder.writer_qos`)."""
+    Not a node of its own (a node costs a run milliseconds to make and destroy): its readers, made
+    once a client asks, belong to `node` (`granchain run`'s collector; `bridge_node()` for replay
+    and ingest), woken from the SDK's thread by a guard condition. Each is a keep-all reader
+    matching its publisher: `offered[topic]` (a QoSProfile), or the QoS the graph's nodes publish
+    it with (`recorder.writer_qos`). `close()` stops the server."""
 
     def __init__(
         self,
+        node: Node,
         topics: dict[str, str],
         offered: dict[str, Any] | None = None,
         host: str = DEFAULT_HOST,
         port: int = DEFAULT_PORT,
-        private: bool = True,
         announce: Callable[[str], None] | None = None,
-        **kwargs: Any,
     ) -> None:
         import foxglove
         from foxglove import Channel, Context, Schema
@@ -108,11 +106,7 @@ class FoxgloveBridge(Node):
         from ..io.sessions.schemas import schema_text
         from .recorder import matching_reader_qos, message_class, writer_qos
 
-        options = PRIVATE_NODE_OPTIONS if private else {}
-        super().__init__("foxglove_bridge", parameter_overrides=[Parameter("use_sim_time", value=False)],
-                         **options, **kwargs)  # fmt: skip
-        if private:
-            unheard(self)
+        self.node = node
         self.subscribed = threading.Event()  # set once the ROS reader of a channel a client subscribed to is made
         self.subscriptions_made = 0  # client subscriptions seen (on_subscribe)
         self.passed: dict[str, int] = {}  # messages handed to the SDK per topic (some client subscribed)
@@ -126,6 +120,7 @@ class FoxgloveBridge(Node):
                 with bridge._lock:
                     bridge.subscriptions_made += 1
                     bridge._asked.append(channel.topic)
+                bridge._wake.trigger()  # the executor's thread makes the reader (_read_asked)
 
             def on_unsubscribe(self, client: Any, channel: Any) -> None:
                 return None
@@ -136,7 +131,6 @@ class FoxgloveBridge(Node):
                 supported_encodings=["cdr", "json"], server_listener=Listener(), message_backlog_size=BACKLOG,
             )  # fmt: skip
         except RuntimeError as exc:
-            Node.destroy_node(self)
             reason = str(exc).removeprefix("FoxgloveError: ")
             raise OptionError(f"--foxglove {host}:{port}: cannot serve there: {reason}") from None
         self.host, self.port = host, self.server.port
@@ -146,7 +140,7 @@ class FoxgloveBridge(Node):
         self._reading: set[str] = set()
         schemas: dict[str, Any] = {}
         for topic, type_name in topics.items():
-            name = self.resolve_topic_name(topic)
+            name = node.resolve_topic_name(topic)
             if name in self._channels:
                 continue
             if type_name not in schemas:
@@ -159,8 +153,8 @@ class FoxgloveBridge(Node):
             qos = matching_reader_qos([(offered or {}).get(topic) or writer_qos(topic)])
             self._readers[name] = (message_class(type_name), type_name, qos)
         # Nothing is read from ROS until a client subscribes: then its topic (and /clock, for the time) is, from
-        # the executor's thread (a steady timer), and stream and latched topics give it their history first.
-        self.create_timer(SUBSCRIBE_PERIOD, self._read_asked, clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        # the executor's thread, and stream and latched topics give it their history first.
+        self._wake = node.create_guard_condition(self._read_asked)
         if announce is not None:
             announce(f"foxglove: serving {len(self._channels)} topics on ws://{self.host}:{self.port}")
 
@@ -175,7 +169,7 @@ class FoxgloveBridge(Node):
             if name in self._reading or name not in self._readers:
                 continue
             cls, type_name, qos = self._readers[name]
-            self.create_subscription(cls, name, self._receiver(name, type_name), qos, raw=True)
+            self.node.create_subscription(cls, name, self._receiver(name, type_name), qos, raw=True)
             self._reading.add(name)
         self.subscribed.set()
 
@@ -189,6 +183,8 @@ class FoxgloveBridge(Node):
 
         def receive(data: bytes) -> None:
             stamp = stamp_ns(data)
+            if self.server is None:
+                return
             if clock and stamp is not None:
                 self.server.broadcast_time(stamp)
             if channel.has_sinks():
@@ -214,14 +210,23 @@ class FoxgloveBridge(Node):
             t = start + int(round(i * 1e9 / msg.sample_rate))
             trace.log(json.dumps({"velocity": float(samples[i])}).encode(), log_time=t)
 
-    def destroy_node(self) -> None:
-        server = getattr(self, "server", None)
-        if server is not None:
+    def close(self) -> None:
+        """Stop the server (idempotent); the readers go with their node."""
+        if self.server is not None:
             for channel in (*self._channels.values(), *self._traces.values()):
                 channel.close()
-            server.stop()
+            self.server.stop()
             self.server = None
-        super().destroy_node()
+
+
+def bridge_node(context: Any, private: bool) -> Node:
+    """A node for the bridge's readers where no node of the command's own can hold them (replay, ingest)."""
+    options = PRIVATE_NODE_OPTIONS if private else {}
+    node = Node("foxglove_bridge", context=context, parameter_overrides=[Parameter("use_sim_time", value=False)],
+                **options)  # fmt: skip
+    if private:
+        unheard(node)
+    return node
 
 
 def publisher_topics(node: Node) -> tuple[dict[str, str], dict[str, Any]]:

@@ -211,6 +211,8 @@ def run_graph(
             run.interrupted = True
         finally:
             run.stop()
+            if run.foxglove is not None:
+                run.foxglove.close()
     return run.result(namespace)
 
 
@@ -229,6 +231,7 @@ class _Run:
         self.instrument_nodes: list[ManagedNode] = []  # nodes on real instruments: a fault of theirs stops the run
         self.expected = Expected(0, None, [])
         self.foxglove_wait = False  # hold the burst until a Foxglove client subscribed
+        self.foxglove = None  # the Foxglove bridge (nodes/foxglove.py), its readers on the collector
 
     def add(self, rig_node: RigNode) -> Node:
         node = self.session.add(rig_node.build(self.session.context, self.private))
@@ -252,9 +255,8 @@ class _Run:
             from .recorder import GRAPH_TOPICS
 
             self.foxglove_wait = bool(foxglove.get("wait"))
-            self.nodes["foxglove"] = self.session.add(FoxgloveBridge(
-                dict(GRAPH_TOPICS), host=foxglove["host"], port=foxglove["port"], private=self.private,
-                announce=foxglove.get("announce"), context=self.session.context))  # fmt: skip
+            self.foxglove = FoxgloveBridge(self.collector, dict(GRAPH_TOPICS), host=foxglove["host"],
+                                           port=foxglove["port"], announce=foxglove.get("announce"))  # fmt: skip
 
     def start_rig(self, rig: SourceRig, twin: Scene | None) -> bool:
         """Make the source's nodes, the spectrum and the twin; take the managed nodes through configure and
@@ -271,7 +273,7 @@ class _Run:
         if started_ok and self.foxglove_wait:
             from .foxglove import wait_for_client
 
-            wait_for_client(self.nodes["foxglove"], self.session.executor, self.session.stop)
+            wait_for_client(self.foxglove, self.session.executor, self.session.stop)
         if started_ok and generator is not None and not self.session.stop.is_set():
             generator.fire(0.0)
         self.marks["fired"] = time.perf_counter()

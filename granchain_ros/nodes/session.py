@@ -183,34 +183,44 @@ def play_source(
                 source.destroy_node()
                 raise
             session.add(recorder)
+        bridge = None
         if foxglove is not None:
-            from .foxglove import FoxgloveBridge, publisher_topics, wait_for_client
+            from .foxglove import FoxgloveBridge, bridge_node, publisher_topics, wait_for_client
 
+            holder = session.add(bridge_node(session.context, private=not discoverable))
             try:
                 types, offered = publisher_topics(source)
-                bridge = session.add(FoxgloveBridge(types, offered, host=foxglove["host"], port=foxglove["port"],
-                                                    private=not discoverable, announce=foxglove.get("announce"),
-                                                    context=session.context))  # fmt: skip
+                bridge = FoxgloveBridge(holder, types, offered, host=foxglove["host"], port=foxglove["port"],
+                                        announce=foxglove.get("announce"))  # fmt: skip
             except BaseException:
                 source.destroy_node()
                 raise
-            if foxglove.get("wait"):
+        try:
+            if bridge is not None and foxglove.get("wait"):
                 wait_for_client(bridge, session.executor, session.stop)
-        session.add(source)
-        while not session.stop.is_set() and not source.done:
-            session.executor.spin_once(timeout_sec=0.01)
-        if not session.stop.is_set():
-            # Readers in other processes may still be taking large blocks: wait (bounded) until every
-            # reliable reader has acknowledged everything, so ending the process loses nothing.
-            for publisher in source.publishers:
-                publisher.wait_for_all_acked(Duration(seconds=DELIVERY_TIMEOUT))
-        if recorder is not None:  # let the recorder take what is still queued (it is served by this executor)
-            deadline = time.perf_counter() + DELIVERY_TIMEOUT
-            while time.perf_counter() < deadline and not session.stop.is_set() and _recorder_behind(recorder, source):
-                session.executor.spin_once(timeout_sec=0.01)
-        for _ in range(20):
-            session.executor.spin_once(timeout_sec=0.01)
+            session.add(source)
+            _play(session, source, recorder)
+        finally:
+            if bridge is not None:
+                bridge.close()
     return source, recorder, session.stop.is_set()
+
+
+def _play(session: RosSession, source: Node, recorder: RecorderNode | None) -> None:
+    """Spin until the source is done (or a signal), then let the readers take what is in flight (bounded)."""
+    while not session.stop.is_set() and not source.done:
+        session.executor.spin_once(timeout_sec=0.01)
+    if not session.stop.is_set():
+        # Readers in other processes may still be taking large blocks: wait (bounded) until every
+        # reliable reader has acknowledged everything, so ending the process loses nothing.
+        for publisher in source.publishers:
+            publisher.wait_for_all_acked(Duration(seconds=DELIVERY_TIMEOUT))
+    if recorder is not None:  # let the recorder take what is still queued (it is served by this executor)
+        deadline = time.perf_counter() + DELIVERY_TIMEOUT
+        while time.perf_counter() < deadline and not session.stop.is_set() and _recorder_behind(recorder, source):
+            session.executor.spin_once(timeout_sec=0.01)
+    for _ in range(20):
+        session.executor.spin_once(timeout_sec=0.01)
 
 
 def _recorder_behind(recorder: RecorderNode, source: Node) -> bool:

@@ -116,6 +116,32 @@ def test_a_foxglove_client_sees_a_replay_of_the_recording_block_for_block(live, 
     np.testing.assert_array_equal(samples, reference)
 
 
+def test_a_foxglove_client_sees_an_ingested_export_as_measured_blocks(live, node_client, reference, tmp_path):
+    folder, _ = live
+    export = tmp_path / "live.h5"
+    assert granchain("export", str(folder / "live.mcap"), "--out", str(export)).wait(timeout=120) == 0
+    ingest = granchain("ingest", str(export), "--foxglove", "127.0.0.1:0", "--foxglove-wait")
+    client = watch(node_client, served_url(ingest), tmp_path / "ingested")
+    code, out, err = finished(ingest)
+    assert code == 0, out + err
+    assert finished(client, 60)[0] == 0
+    info, samples = seen(tmp_path / "ingested")
+    assert info["contiguous"] and info["blocks"] >= 1 and info["source"] == "measured"
+    np.testing.assert_array_equal(samples, reference)
+
+
+def test_the_layout_draws_channels_the_server_offers(live):
+    _, (info, _) = live
+    layout = json.loads((Path(__file__).resolve().parents[2] / "docs" / "foxglove" / "rig-layout.json").read_text())
+    panels = layout["configById"]
+    assert {p.split("!")[0] for p in panels} >= {"Plot", "DiagnosticSummary"}
+    paths = [p["value"] for panel in panels.values() for p in panel.get("paths", [])]
+    paths += [panel["xAxisPath"]["value"] for panel in panels.values() if "xAxisPath" in panel]
+    topics = {path.split(".")[0] for path in paths} | {panels["DiagnosticSummary!health"]["topicToRender"]}
+    assert {f"{OUTPUT}/trace", "/vibrometer/input/velocity/trace", "/twin/residual/trace", "/spectrum/output",
+            "/diagnostics"} <= topics <= set(info["channels"])  # fmt: skip
+
+
 @pytest.mark.parametrize("mode", ["slow", "disconnect"])
 def test_a_slow_or_vanishing_client_changes_nothing_in_the_run(mode, node_client, reference, tmp_path):
     run = granchain("run", "paper-6", "--foxglove", "127.0.0.1:0", "--foxglove-wait", "--record",
