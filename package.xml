@@ -24,7 +24,7 @@
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-h5py</exec_depend>
-  <!-- foxglove-sdk (the Foxglove WebSocket server of --foxglove) has no rosdep key: pip, requirements.txt -->
+  <!-- foxglove-sdk (the Foxglove WebSocket server of granchain run, replay and ingest) has no rosdep key: pip -->
 
   <test_depend>python3-pytest</test_depend>
 
