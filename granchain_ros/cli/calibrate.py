@@ -23,7 +23,7 @@ if TYPE_CHECKING:
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("calibrate", help="fit scene keys to a record of the rig (or the horn gain, --drive-gain)")
     p.add_argument("source", metavar="SOURCE", help="a session (.mcap, bag folder) or an export (CSV: time, input, "
-                   "output; UFF 58, WAV, NPZ, MAT) with input and output channels")  # fmt: skip
+                   "output; UFF 58, WAV, NPZ, MAT, HDF5, Parquet) with input and output channels")  # fmt: skip
     p.add_argument("--scene", metavar="BASE", help="the base scene (built-in name or YAML; default: the scene a "
                    "session stores)")  # fmt: skip
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key of the base scene")

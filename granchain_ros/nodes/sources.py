@@ -52,7 +52,7 @@ class FileSourceParameters(NodeParameters):
 
     path: str = param(
         "",
-        "the vibrometer export file (CSV, UFF, WAV, NPZ, MAT)",
+        "the vibrometer export file (CSV, UFF, WAV, NPZ, MAT, HDF5, Parquet)",
         changes=Changes.NEVER,
         check=lambda value, _: _named(value, "the vibrometer export file"),
     )
