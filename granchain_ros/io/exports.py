@@ -183,6 +183,9 @@ def read_session_channels(session: str | Path, names: list[str]) -> SessionExpor
         "instruments_lab_yaml": instruments.get("lab_yaml", ""),
         "instruments_bursts": instruments.get("bursts", ""),
         "missing_topics": ", ".join(missing),
+        # The blocks the recorder counted missing per exported topic: a block lost at the very end leaves no
+        # hole between stamps, so only this count shows it.
+        "recorded_gaps": json.dumps({t: summary.gaps.get(t, 0) for t in wanted if t in summary.topics}),
     }
     return SessionExport(str(session), float(start), float(rate), channels,
                          {n: prefix + TOPICS[n] for n in channels}, units, gaps, spectrum, states,
@@ -286,7 +289,7 @@ def _write_csv(export: SessionExport, f: str) -> None:
              f"# sample_rate: {export.sample_rate!r} Hz", f"# start: {export.start!r} s",
              "# units: " + ", ".join(["t [s]"] + [f"{n} [{export.units[n]}]" for n in names]),
              "# topics: " + ", ".join(f"{n} = {export.topics[n]}" for n in names)]  # fmt: skip
-    for key in ("granchain_version", "namespace", "missing_topics"):
+    for key in ("granchain_version", "namespace", "missing_topics", "recorded_gaps"):
         if export.metadata.get(key):
             lines.append(f"# {key}: {export.metadata[key]}")
     lines.append(f"# gaps: {len(export.gaps)} (channel, start [s], end [s], samples missing; NaN rows in the data)")

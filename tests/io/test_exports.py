@@ -67,6 +67,7 @@ def test_h5_holds_the_documented_names_units_and_metadata(recorded):
         assert yaml.safe_load(f.attrs["scene_yaml"])["name"] == "paper-3"
         assert f.attrs["sample_rate"] == repr(100e6) and f.attrs["namespace"] == "/"
         assert {"calibration_yaml", "instruments_lab_yaml", "granchain_version"} <= set(f.attrs)
+        assert json.loads(f.attrs["recorded_gaps"])[OUTPUT] == 0 and len(json.loads(f.attrs["recorded_gaps"])) == 6
         assert len(f["gaps/channel"]) == 0 and f["gaps/start"].attrs["unit"] == "s"
         assert f["spectrum/frequencies"].attrs["unit"] == "Hz" and len(f["spectrum/amplitudes"]) > 100
         velocity = f["chain_state/velocity"][()]

@@ -172,6 +172,18 @@ def test_a_port_in_use_is_one_line_and_exit_2():
     assert err.strip().count("\n") == 0 and f"127.0.0.1:{port}" in err and "in use" in err and "Traceback" not in err
 
 
+def test_a_bare_port_binds_this_machine_only_and_other_hosts_only_when_named():
+    from granchain_ros.nodes.foxglove import DEFAULT_HOST, parse_address
+
+    assert DEFAULT_HOST == "127.0.0.1"
+    assert parse_address("8765") == ("127.0.0.1", 8765)
+    assert parse_address("127.0.0.1:0") == ("127.0.0.1", 0)
+    assert parse_address("0.0.0.0:9000") == ("0.0.0.0", 9000)
+    assert parse_address("[::1]:8765") == ("::1", 8765)
+    code, out, err = finished(granchain("run", "--help"), 120)
+    assert "--foxglove [[HOST:]PORT]" in out and "127.0.0.1:8765" in out
+
+
 @pytest.mark.parametrize("value", ["localhost:http", "127.0.0.1:70000", ":8765", "-1"])
 def test_a_bad_address_is_one_line_naming_what_is_allowed(value):
     code, out, err = finished(granchain("run", "paper-3", f"--foxglove={value}"), 120)
