@@ -4,8 +4,8 @@
 //   URL    ws://127.0.0.1:PORT of a running `granchain run|replay --foxglove`
 //   TOPIC  the WaveformBlock channel to subscribe to (e.g. /vibrometer/output/velocity)
 //   OUT    prefix of what it writes: OUT.json (what it saw) and OUT.f64 (the samples, float64 little endian)
-//   MODE   read (take everything), slow (subscribe, then stop reading the socket), disconnect (close after
-//          the first block)
+//   MODE   read (take everything), slow (subscribe to the channel and its trace, then stop reading the
+//          socket until SIGUSR2), disconnect (close after the first block)
 // The schema the server advertises is parsed with @foxglove/rosmsg and every message decoded with
 // @foxglove/rosmsg2-serialization; sequence numbers must be contiguous from the first block (0).
 import { writeFileSync } from "node:fs";
@@ -23,7 +23,7 @@ const SUBPROTOCOL = "foxglove.sdk.v1";
 
 const seen = {
   topic, mode, channels: [], schemaName: null, encoding: null, schemaEncoding: null, sequences: [],
-  contiguous: true, blocks: 0, samples: 0, sampleRate: null, unit: null, source: null, firstStampNs: null,
+  contiguous: true, missed: 0, blocks: 0, samples: 0, sampleRate: null, unit: null, source: null, firstStampNs: null,
   firstLogTimeNs: null, times: 0, lastTimeNs: null, traceMessages: 0, errors: [],
 };
 const chunks = [];
@@ -58,9 +58,12 @@ client.on("advertise", (channels) => {
       seen.schemaEncoding = ch.schemaEncoding;
       reader = new MessageReader(parse(ch.schema, { ros2: true }));
       subscription = client.subscribe(ch.id);
-      if (mode === "slow") ws._socket.pause(); // never read again: the server's backlog for us fills
+      if (mode === "slow") {
+        ws._socket.pause(); // read nothing until SIGUSR2: the server's backlog for us fills
+        setInterval(() => {}, 1000); // a paused socket does not keep node's event loop alive
+      }
     }
-    if (ch.topic === `${topic}/trace` && mode === "read") traceSubscription = client.subscribe(ch.id);
+    if (ch.topic === `${topic}/trace`) traceSubscription = client.subscribe(ch.id);
   }
 });
 client.on("time", (m) => { seen.times += 1; seen.lastTimeNs = m.timestamp.toString(); });
@@ -69,7 +72,9 @@ client.on("message", (m) => {
   if (m.subscriptionId !== subscription) return;
   const msg = reader.readMessage(new Uint8Array(m.data.buffer, m.data.byteOffset, m.data.byteLength));
   const sequence = Number(msg.sequence);
-  if (sequence !== seen.sequences.length) seen.contiguous = false;
+  const next = seen.sequences.length ? seen.sequences[seen.sequences.length - 1] + 1 : 0;
+  if (sequence !== next) seen.contiguous = false;
+  if (sequence > next) seen.missed += sequence - next; // what the server's backlog dropped for this client
   seen.sequences.push(sequence);
   if (seen.blocks === 0) {
     seen.sampleRate = msg.sample_rate;
@@ -84,3 +89,4 @@ client.on("message", (m) => {
   if (mode === "disconnect") { ws.close(); finish(0); }
 });
 process.on("SIGTERM", () => finish(0));
+process.on("SIGUSR2", () => ws._socket.resume()); // slow: read what the server kept for us

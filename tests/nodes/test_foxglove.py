@@ -142,24 +142,41 @@ def test_the_layout_draws_channels_the_server_offers(live):
             "/diagnostics"} <= topics <= set(info["channels"])  # fmt: skip
 
 
-@pytest.mark.parametrize("mode", ["slow", "disconnect"])
-def test_a_slow_or_vanishing_client_changes_nothing_in_the_run(mode, node_client, reference, tmp_path):
+def test_a_client_that_vanishes_midway_changes_nothing_in_the_run(node_client, reference, tmp_path):
     run = granchain("run", "paper-6", "--foxglove", "127.0.0.1:0", "--foxglove-wait", "--record",
                     str(tmp_path / "s.mcap"), "--out", str(tmp_path / "s.npz"))  # fmt: skip
-    client = watch(node_client, served_url(run), tmp_path / "client", mode)
+    client = watch(node_client, served_url(run), tmp_path / "client", "disconnect")
     code, out, err = finished(run)
     assert code == 0, out + err
     np.testing.assert_array_equal(np.load(tmp_path / "s.npz")["output"], reference)
     summary = inspect_session(tmp_path / "s.mcap")
     assert summary.topics[OUTPUT][1] == 10 and sum(summary.gaps.values()) == 0
-    if mode == "disconnect":
-        assert finished(client, 60)[0] == 0
-        info, samples = seen(tmp_path / "client")
-        assert info["sequences"] == [0] and 0 < len(samples) < 60001
-        np.testing.assert_array_equal(samples, reference[: len(samples)])
-    else:
-        client.send_signal(signal.SIGTERM)
-        client.wait(timeout=30)
+    assert finished(client, 60)[0] == 0
+    info, samples = seen(tmp_path / "client")
+    assert info["sequences"] == [0] and 0 < len(samples) < 60001
+    np.testing.assert_array_equal(samples, reference[: len(samples)])
+
+
+def test_a_client_that_stops_reading_neither_blocks_the_run_nor_touches_the_recording(node_client, tmp_path):
+    """3 ms of paper-6: 50 output blocks and 3000 trace messages for a client that reads nothing until the run is
+    over, more than the SDK's backlog of 1024 messages: the run does not wait for it, the recording is whole, and
+    what the client gets afterwards is blocks in order, the ones the SDK dropped counted by their sequence."""
+    run = granchain("run", "paper-6", "--duration", "3e-3", "--foxglove", "127.0.0.1:0", "--foxglove-wait",
+                    "--record", str(tmp_path / "s.mcap"), "--out", str(tmp_path / "s.npz"))  # fmt: skip
+    client = watch(node_client, served_url(run), tmp_path / "client", "slow")
+    code, out, err = finished(run)
+    assert code == 0, out + err
+    reference = simulate(load_scene("paper-6", {"duration": 3e-3})).output
+    np.testing.assert_array_equal(np.load(tmp_path / "s.npz")["output"], reference)
+    summary = inspect_session(tmp_path / "s.mcap")
+    blocks = summary.topics[OUTPUT][1]
+    assert blocks >= 45 and sum(summary.gaps.values()) == 0
+    client.send_signal(signal.SIGUSR2)  # now read what the server kept
+    assert finished(client, 60)[0] == 0
+    info, _ = seen(tmp_path / "client")
+    got = info["sequences"]
+    assert got == sorted(set(got)) and all(0 <= s < blocks for s in got)
+    assert info["missed"] == (got[-1] + 1 - len(got) if got else 0)
 
 
 def test_a_port_in_use_is_one_line_and_exit_2():
