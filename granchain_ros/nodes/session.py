@@ -159,6 +159,7 @@ def play_source(
     ros_arguments: Sequence[str] = (),
     overwrite: bool = False,
     compression: str = "none",
+    foxglove: dict | None = None,
 ) -> tuple[Node, RecorderNode | None, bool]:
     """Run one source node (a replay or a file source) until it is done or Ctrl-C; optionally record.
 
@@ -166,7 +167,9 @@ def play_source(
     recorder) never mix their streams; with `discoverable` the source feeds nodes in other
     processes on this machine. `namespace` and `ros_arguments` as for `run_graph`; `record`,
     `overwrite` and `compression` as for `run_graph` too: the recorder records what a replay
-    republishes (every topic of it), or the rig's topics a lab keeps. Returns (source, recorder, interrupted).
+    republishes (every topic of it), or the rig's topics a lab keeps. `foxglove` (as for `run_graph`) adds the
+    Foxglove bridge on the source's topics; with "wait" the source starts once a client subscribed.
+    Returns (source, recorder, interrupted).
     """
     with ros_session(discoverable, log_level, rig_arguments(namespace, ros_arguments)) as session:
         # The source first (it publishes only once spun), so the recorder can take the topics it republishes.
@@ -180,21 +183,44 @@ def play_source(
                 source.destroy_node()
                 raise
             session.add(recorder)
-        session.add(source)
-        while not session.stop.is_set() and not source.done:
-            session.executor.spin_once(timeout_sec=0.01)
-        if not session.stop.is_set():
-            # Readers in other processes may still be taking large blocks: wait (bounded) until every
-            # reliable reader has acknowledged everything, so ending the process loses nothing.
-            for publisher in source.publishers:
-                publisher.wait_for_all_acked(Duration(seconds=DELIVERY_TIMEOUT))
-        if recorder is not None:  # let the recorder take what is still queued (it is served by this executor)
-            deadline = time.perf_counter() + DELIVERY_TIMEOUT
-            while time.perf_counter() < deadline and not session.stop.is_set() and _recorder_behind(recorder, source):
-                session.executor.spin_once(timeout_sec=0.01)
-        for _ in range(20):
-            session.executor.spin_once(timeout_sec=0.01)
+        bridge = None
+        if foxglove is not None:
+            from .foxglove import FoxgloveBridge, bridge_node, publisher_topics, wait_for_client
+
+            holder = session.add(bridge_node(session.context, private=not discoverable))
+            try:
+                types, offered = publisher_topics(source)
+                bridge = FoxgloveBridge(holder, types, offered, host=foxglove["host"], port=foxglove["port"],
+                                        announce=foxglove.get("announce"))  # fmt: skip
+            except BaseException:
+                source.destroy_node()
+                raise
+        try:
+            if bridge is not None and foxglove.get("wait"):
+                wait_for_client(bridge, session.executor, session.stop)
+            session.add(source)
+            _play(session, source, recorder)
+        finally:
+            if bridge is not None:
+                bridge.close()
     return source, recorder, session.stop.is_set()
+
+
+def _play(session: RosSession, source: Node, recorder: RecorderNode | None) -> None:
+    """Spin until the source is done (or a signal), then let the readers take what is in flight (bounded)."""
+    while not session.stop.is_set() and not source.done:
+        session.executor.spin_once(timeout_sec=0.01)
+    if not session.stop.is_set():
+        # Readers in other processes may still be taking large blocks: wait (bounded) until every
+        # reliable reader has acknowledged everything, so ending the process loses nothing.
+        for publisher in source.publishers:
+            publisher.wait_for_all_acked(Duration(seconds=DELIVERY_TIMEOUT))
+    if recorder is not None:  # let the recorder take what is still queued (it is served by this executor)
+        deadline = time.perf_counter() + DELIVERY_TIMEOUT
+        while time.perf_counter() < deadline and not session.stop.is_set() and _recorder_behind(recorder, source):
+            session.executor.spin_once(timeout_sec=0.01)
+    for _ in range(20):
+        session.executor.spin_once(timeout_sec=0.01)
 
 
 def _recorder_behind(recorder: RecorderNode, source: Node) -> bool:
