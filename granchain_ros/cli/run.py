@@ -101,9 +101,47 @@ def _rerun_file(args: argparse.Namespace) -> Iterator[None]:
 
 
 def _run(args: argparse.Namespace, signals: Interrupts) -> int:
-    from ..analysis.spectrum import locking_order
     from ..io.sessions.bags import reserved_recording
     from ..nodes.graph import run_graph
+
+    checked = _checked(args)
+    if isinstance(checked, int):  # a dry run, done
+        return checked
+    scene, lab, source, twin, foxglove = checked
+    with reserved_recording(args.record, args.overwrite) if args.record else nullcontext():
+        result = run_graph(
+            scene,
+            progress=ProgressBar(f"running {scene.name}"),
+            log_level="info" if args.verbose else "warn",
+            discoverable=args.discoverable,
+            record=args.record,
+            source=source,
+            sensitivity=args.sensitivity,
+            instruments=lab,
+            rerun=_rerun_parameters(args),
+            namespace=args.namespace,
+            ros_arguments=args.ros_args,
+            overwrite=args.overwrite,
+            record_topics=_recorded_topics(args),
+            compression=args.compression,
+            twin=twin,
+            foxglove=foxglove,
+        )
+    signals.saving()  # from here on a signal is counted, not acted on: what the graph produced is written first
+    _summary(args, scene, result, twin)
+    if args.out and len(result.t):
+        result.save_npz(args.out)
+        print(f"wrote {args.out} (t, input, output in SI units)")
+    if args.plot and len(result.t) > 1:
+        title = f"{scene.name}: vibrometer channels and output spectrum (node graph)"
+        plot(result.t, result.input, result.output, args.plot, title, scene)
+    if result.interrupted or signals.received:
+        return EXIT_INTERRUPTED
+    return 1 if result.errors else 0
+
+
+def _checked(args: argparse.Namespace) -> int | tuple:
+    """Everything checked before the graph starts: (scene, lab, source, twin, foxglove), or a dry run's exit code."""
     from ..physics import load_scene
 
     scene_overrides = overrides(args.set)
@@ -139,26 +177,13 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
     rig_arguments(args.namespace, args.ros_args)  # checked before anything starts
     if source is None:
         check_run_memory(scene)
-    with reserved_recording(args.record, args.overwrite) if args.record else nullcontext():
-        result = run_graph(
-            scene,
-            progress=ProgressBar(f"running {scene.name}"),
-            log_level="info" if args.verbose else "warn",
-            discoverable=args.discoverable,
-            record=args.record,
-            source=source,
-            sensitivity=args.sensitivity,
-            instruments=lab,
-            rerun=_rerun_parameters(args),
-            namespace=args.namespace,
-            ros_arguments=args.ros_args,
-            overwrite=args.overwrite,
-            record_topics=_recorded_topics(args),
-            compression=args.compression,
-            twin=twin,
-            foxglove=foxglove,
-        )
-    signals.saving()  # from here on a signal is counted, not acted on: what the graph produced is written first
+    return scene, lab, source, twin, foxglove
+
+
+def _summary(args: argparse.Namespace, scene: object, result: object, twin: object) -> None:
+    """The run's summary lines: peaks, lowest line and locking order, period, gaps, recording, the twin, errors."""
+    from ..analysis.spectrum import locking_order
+
     print(
         f"scene {scene.name}: node graph ran {result.t[-1] * 1e6 if len(result.t) else 0:.1f} us of simulated time "
         f"in {result.wall_time:.2f} s wall{' (interrupted)' if result.interrupted else ''}"
@@ -195,15 +220,6 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
             print(f"  twin residual                    none compared (twin {twin.name})")
     for name, message in result.errors.items():
         print(f"  error from {name}: {message}")
-    if args.out and len(result.t):
-        result.save_npz(args.out)
-        print(f"wrote {args.out} (t, input, output in SI units)")
-    if args.plot and len(result.t) > 1:
-        title = f"{scene.name}: vibrometer channels and output spectrum (node graph)"
-        plot(result.t, result.input, result.output, args.plot, title, scene)
-    if result.interrupted or signals.received:
-        return EXIT_INTERRUPTED
-    return 1 if result.errors else 0
 
 
 def _recorded_topics(args: argparse.Namespace) -> list[str]:
