@@ -174,7 +174,10 @@ def test_a_full_disk_is_one_line_and_the_recording_stays_recoverable(tmp_path):
     # Every topic at full rate (a default recording would take many seconds to reach the 12 MB).
     proc = granchain("run", "paper-3", "--duration", "20e-3", "--record", str(path), "--record-all",
                      preexec_fn=small_disk)  # fmt: skip
-    line = one_line(proc)
+    # One line of error; before it, on a slow machine, the run's progress lines (drawn after its first second).
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr
+    *progress, line = proc.stderr.splitlines()
+    assert all(p.startswith("running paper-3 [") for p in progress), proc.stderr
     assert line.startswith(f"granchain: file error: {path}: cannot be written: ") and "larger than" in line, line
     salvaged = tmp_path / "salvaged.mcap"
     recovered = granchain("recover", str(path), str(salvaged))
