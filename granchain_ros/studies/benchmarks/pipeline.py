@@ -98,24 +98,16 @@ def pipeline(scene_name: str = "paper-6", repeats: int = 3, duration: float | No
     emit(f"{scene.name}, {scene.duration * 1e6:.0f} us simulated; {repeats} rounds after a warm-up, each timing the "
          "two in turn: minimum times, the ratio of the minima and in brackets the lowest and highest ratio of one "
          "round.")  # fmt: skip
-    emit("")
-    emit("| | simulate [s] | run [s] | run / simulate | goal |")
-    emit("|---|---|---|---|---|")
-    for label, row in rows.items():
-        goal = f"<= {PIPELINE_GOALS['run']}" if label == "in one process" else ""
-        emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
-    emit("")
-    emit("| | run [s] | run --rerun [s] | rerun / run | goal |")
-    emit("|---|---|---|---|---|")
-    for label, row in cost.items():
-        goal = f"<= {PIPELINE_GOALS['rerun']}" if label == "in one process" else ""
-        emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
-    emit("")
-    emit("| | run [s] | run --foxglove, no client [s] | foxglove / run | goal |")
-    emit("|---|---|---|---|---|")
-    for label, row in foxglove.items():
-        goal = f"<= {PIPELINE_GOALS['foxglove']}" if label == "in one process" else ""
-        emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
+    for header, table, goal_key in (("| | simulate [s] | run [s] | run / simulate | goal |", rows, "run"),
+                                    ("| | run [s] | run --rerun [s] | rerun / run | goal |", cost, "rerun"),
+                                    ("| | run [s] | run --foxglove, no client [s] | foxglove / run | goal |", foxglove,
+                                     "foxglove")):  # fmt: skip
+        emit("")
+        emit(header)
+        emit("|---|---|---|---|---|")
+        for label, row in table.items():
+            goal = f"<= {PIPELINE_GOALS[goal_key]}" if label == "in one process" else ""
+            emit(f"| {label} | {row['first_s']:.3f} | {row['second_s']:.3f} | {spread(row)} | {goal} |")
     phases = rows["in one process"]["best_second"].phases
     emit("")
     emit("The fastest in-process run: " + ", ".join(f"{name} {seconds * 1e3:.0f} ms" for name, seconds in
