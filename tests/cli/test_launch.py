@@ -180,7 +180,7 @@ NODE = "  - node: {pkg: granchain_ros, exec: granchain-horn, name: horn"
         ("launch:\n" + NODE + ", param: [{name: duration, value: 6e-4}]}\n", "ros2 launch reads this as a string"),
         ("launch:\n" + NODE + ', param: [{name: scene, value: "$(env HOME)"}]}\n', "$(env HOME): granchain launch"),
         ("launch:\n" + NODE + ', namespace: "$(var rig)"}\n', "no launch argument 'rig' is declared"),
-        ("launch:\n" + NODE + ", param: [{from: missing.yaml}]}\n", "param[0].from = 'missing.yaml': is not a file"),
+        ("launch:\n" + NODE + ", param: [{from: missing.yaml}]}\n", "param[0].from = 'missing.yaml': no such file"),
         ("launch:\n" + NODE + "}\n" + NODE + "}\n", "node /horn is also started by launch[0].node"),
         ("launch:\n  - arg: {name: rig}\n" + NODE + "}\n", "launch argument 'rig' has no default; give rig:=VALUE"),
         ("launch:\n  - arg: {name: level, default: 3}\n", "launch[0].arg.default = 3: must be a string"),
@@ -227,8 +227,11 @@ def test_print_and_show_args_start_nothing():
                           capture_output=True, text=True, timeout=60)  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     lines = proc.stdout.splitlines()
-    assert len(lines) == 10 and lines[0].startswith("/rig1/function_generator: ")
-    assert "-r __ns:=/rig2" in lines[-1] and "-r /clock:=clock" in lines[-1]
+    heads = [line for line in lines if not line.startswith(" ")]
+    assert len(heads) == 10 and heads[0] == "/rig1/function_generator: granchain_ros/granchain-function-generator"
+    commands = [line for line in lines if line.startswith("    command: ")]
+    assert "-r __ns:=/rig2" in commands[-1] and "-r /clock:=clock" in commands[-1]
+    assert "    parameter: frequency:=73000.0" in lines and "    remap: /clock -> clock" in lines
     shown = subprocess.run([sys.executable, "-m", "granchain_ros.cli", "launch", str(RIG), "-s"],
                            capture_output=True, text=True, timeout=60)  # fmt: skip
     assert "namespace (default: '/')" in shown.stdout and "amplitude (default: '2.0e-6')" in shown.stdout
@@ -355,7 +358,7 @@ def test_a_failing_node_stops_the_others_and_its_exit_code_is_the_launch_s(tmp_p
         "           param: [{name: fire_at, value: -1.0}]}\n"
         "  - node: {exec: sh, name: quitter, args: \"-c 'sleep 4; echo giving up; exit 3'\"}\n"
     )
-    launch = Launch(str(path))
+    launch = Launch(str(path), "--allow-external")  # sh is outside any package
     try:
         code = launch.finish(timeout=90)
     finally:
@@ -381,7 +384,86 @@ def test_sigterm_reaches_every_node(tmp_path, domain):
         code = launch.finish()
     finally:
         launch.close()
-    assert code == 128 + signal.SIGTERM
+    assert code == 130  # SIGTERM exits 130, as Ctrl-C does
     assert "granchain launch: SIGTERM: stopping every node" in launch.err
     assert not any("Traceback" in line for line in launch.out + launch.err)
     assert len(launch.pids()) == 1 and not alive(launch.pids()[0])
+
+
+# -- what may start: packages, executables, external programs ---------------------------------------------
+def _launch(*args: str, timeout: float = 60) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "granchain_ros.cli", "launch", *args], capture_output=True, text=True,
+                          timeout=timeout)  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("node", "said"),
+    [
+        ('{exec: sh, args: "-c \\"touch MARK\\""}', "launch[0].node.exec = 'sh': is a program outside any package"),
+        ("{exec: /usr/bin/touch, args: MARK}", "exec = '/usr/bin/touch': is a program outside any package"),
+        ("{exec: touch, args: MARK}", "exec = 'touch': is a program outside any package"),
+        (
+            '{pkg: "../../../../usr", exec: bin/sh, args: "-c \\"touch MARK\\""}',
+            "pkg = '../../../../usr': must be a pa",
+        ),
+        ("{pkg: granchain_ros, exec: ../../../usr/bin/touch, args: MARK}", "exec = '../../../usr/bin/touch': must be"),
+        ("{pkg: granchain_ros, exec: sh, args: MARK}", "exec = 'sh': is not an executable of granchain_ros"),
+        ("{pkg: no_such_package, exec: touch, args: MARK}", "pkg = 'no_such_package': is not a package in the ament"),
+        ("{pkg: /usr, exec: touch, args: MARK}", "pkg = '/usr': must be a package name"),
+    ],
+)
+def test_a_launch_file_starts_only_package_executables_unless_allowed(tmp_path, node, said):
+    mark = tmp_path / "MARK"
+    path = tmp_path / "evil.launch.yaml"
+    path.write_text(f"launch:\n  - node: {node.replace('MARK', str(mark))}\n")
+    proc = _launch(str(path))
+    assert proc.returncode == 2 and proc.stdout == "", proc.stderr
+    assert proc.stderr.count("\n") == 1 and proc.stderr.startswith("granchain: launch file error: "), proc.stderr
+    assert said in proc.stderr
+    assert not mark.exists()  # nothing ran
+
+
+def test_an_external_program_runs_only_when_allowed_and_the_plan_shows_it(tmp_path):
+    mark = tmp_path / "MARK"
+    path = tmp_path / "ext.launch.yaml"
+    path.write_text(f"launch:\n  - node: {{exec: sh, name: toucher, args: \"-c 'touch {mark}'\"}}\n")
+    plan = _launch(str(path), "--dry-run")
+    assert plan.returncode == 0, plan.stderr
+    assert "/toucher: external program sh" in plan.stdout
+    assert f"    arguments: -c 'touch {mark}'" in plan.stdout
+    assert "external programs: /toucher (refused without --allow-external)" in plan.stdout
+    assert not mark.exists()  # the plan starts nothing
+    allowed = _launch(str(path), "--allow-external")
+    assert allowed.returncode == 0 and mark.exists(), allowed.stderr
+    mark.unlink()
+    declared = tmp_path / "declared.launch.yaml"
+    declared.write_text("launch:\n  - arg: {name: allow_external, default: 'true', description: runs touch}\n"
+                        f"  - node: {{exec: sh, name: toucher, args: \"-c 'touch {mark}'\"}}\n")  # fmt: skip
+    plan = _launch(str(declared), "--print")
+    assert "external programs: /toucher (allowed by the launch argument allow_external)" in plan.stdout
+    assert _launch(str(declared)).returncode == 0 and mark.exists()
+    mark.unlink()
+    refused = _launch(str(declared), "allow_external:=false")
+    assert refused.returncode == 2 and "--allow-external" in refused.stderr and not mark.exists()
+
+
+def test_a_parameters_file_is_relative_to_the_launch_file_and_must_be_a_file(tmp_path, monkeypatch):
+    folder = tmp_path / "lab"
+    folder.mkdir()
+    (folder / "horn.yaml").write_text("/horn:\n  ros__parameters:\n    duration: 1.0\n")
+    (folder / "conf").mkdir()
+    path = folder / "p.launch.yaml"
+    path.write_text("launch:\n" + NODE + ", param: [{from: horn.yaml}]}\n")
+    monkeypatch.chdir(tmp_path)  # not the launch file's folder
+    description = load_launch_file(path)
+    assert description.nodes[0].parameters == [("--params-file", str(folder / "horn.yaml"))]
+    path.write_text("launch:\n" + NODE + ', param: [{from: "$(dirname)/horn.yaml"}]}\n')
+    assert load_launch_file(path).nodes[0].parameters == [("--params-file", str(folder / "horn.yaml"))]
+    for bad, said in (
+        ("conf", "is a folder"),
+        ("/dev/zero", "not a regular file"),
+        ("../nowhere.yaml", "no such file"),
+    ):
+        path.write_text("launch:\n" + NODE + f", param: [{{from: {bad}}}]}}\n")
+        with pytest.raises(LaunchFileError, match=said):
+            load_launch_file(path)

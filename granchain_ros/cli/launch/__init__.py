@@ -16,6 +16,11 @@ Every other action, key or substitution of the format is refused with one line n
 `ros2 launch` on a full ROS install. The keys are the ones the format's own parsers read
 (`FORMAT_KEYS`); the shipped launch files are held to `SUPPORTED_KEYS` by a test.
 
+What may start: `pkg` is a package name resolved through the ament index and `exec` an
+executable of it; a node without `pkg` (a program on PATH, an absolute path) starts only with
+`--allow-external` or the file's launch argument `allow_external` set to true
+(`executables.py`). `--print` (or `--dry-run`) shows the plan before anything starts.
+
 Running: each node's output lines are printed prefixed with its name (`[horn] ...`,
 `[rig1/horn] ...` in a namespace); Ctrl-C and SIGTERM are passed to every node (SIGINT, then
 SIGTERM and SIGKILL for one that does not stop); when a node exits with a non-zero code the
@@ -25,9 +30,8 @@ others are stopped and the launch exits with that code.
 from __future__ import annotations
 
 import argparse
-import shlex
 
-from .executables import node_command
+from .executables import make_plan
 from .launcher import Launcher
 from .reader import load_launch_file, parse_launch_arguments
 
@@ -42,15 +46,16 @@ def cmd_launch(args: argparse.Namespace) -> int:
             default = f"(default: {a.default!r})" if a.default is not None else "(required)"
             print(f"{a.name} {default}\n    {a.description or 'no description given'}")
         return 0
-    commands = [node_command(node) for node in description.nodes]
+    plan = make_plan(description.nodes, description.values, args.allow_external)  # every executable resolved
     if args.print:
-        for node, command in zip(description.nodes, commands, strict=True):
-            print(f"{node.full_name}: {shlex.join(command)}")
+        for line in plan.lines():
+            print(line)
         return 0
-    if not commands:
+    plan.check()  # an external program the launch does not allow: refused before anything starts
+    if not plan.commands:
         print(f"{args.file}: no nodes to start")
         return 0
-    return Launcher(description.nodes).run(commands)
+    return Launcher(description.nodes).run(plan.commands)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -63,5 +68,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("file", metavar="FILE.launch.yaml")
     p.add_argument("arguments", nargs="*", metavar="name:=value", help="launch arguments the file declares")
     p.add_argument("-s", "--show-args", action="store_true", help="list the file's launch arguments and exit")
-    p.add_argument("-p", "--print", action="store_true", help="print each node's command line and exit")
+    p.add_argument(
+        "-p",
+        "--print",
+        "--dry-run",
+        dest="print",
+        action="store_true",
+        help="print the plan (each process, its command line, arguments and parameters) and exit",
+    )
+    p.add_argument(
+        "--allow-external",
+        action="store_true",
+        help="let the file start programs outside any package (a name on PATH, an absolute path)",
+    )
     p.set_defaults(func=cmd_launch)

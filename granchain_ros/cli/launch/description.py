@@ -119,3 +119,4 @@ class LaunchDescription:
     path: str
     arguments: list[LaunchArgument]  # declared, in file order
     nodes: list[NodeAction]
+    values: dict[str, str] = field(default_factory=dict)  # the launch arguments of the file's top level, set

@@ -118,7 +118,7 @@ class Launcher:
             r.reader.join(timeout=2.0)
 
     def run(self, commands: Sequence[list[str]]) -> int:
-        """Start, relay and supervise; the exit code: 0, a failed node's code, or 128 + the signal that stopped it."""
+        """Start, relay and supervise; the exit code: 0, a failed node's code, or 130 when a signal stopped it."""
         previous: dict[int, Any] = {}
         if threading.current_thread() is threading.main_thread():
             for sig in (signal.SIGINT, signal.SIGTERM):
@@ -148,4 +148,4 @@ class Launcher:
                 return 0
         name = signal.Signals(self.stop_signal or signal.SIGINT).name
         self.say(f"{name}: stopping every node")
-        return 128 + (self.stop_signal or signal.SIGINT)
+        return 130  # interrupted (SIGINT or SIGTERM), as every granchain command exits

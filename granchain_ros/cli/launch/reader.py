@@ -57,6 +57,10 @@ def _check_node_name(name: str, where: str) -> str:
     return name
 
 
+#: Where the folder of the launch file is kept among the substitution values (not a launch argument's name).
+DIRNAME = "$(dirname)"
+
+
 # -- reading the file ---------------------------------------------------------------------------
 def substitute(text: str, config: Mapping[str, str], where: str) -> str:
     """`text` with each `$(var NAME)` replaced by the launch argument NAME; other substitutions are refused."""
@@ -68,8 +72,16 @@ def substitute(text: str, config: Mapping[str, str], where: str) -> str:
         if end < 0 or "$(" in body:
             raise LaunchFileError(where, text, "has a $( without its ) or a nested substitution")
         words = body.split()
+        if words == ["dirname"] and DIRNAME in config:  # the folder of this launch file, as launch substitutes it
+            out.append(config[DIRNAME])
+            i = end + 1
+            continue
         if not words or words[0] != "var":
-            raise LaunchFileError(where, text, f"$({body}): granchain launch substitutes only $(var NAME)")
+            raise LaunchFileError(
+                where,
+                text,
+                f"$({body}): granchain launch substitutes only $(var NAME) and $(dirname)",
+            )
         if len(words) != 2:
             raise LaunchFileError(where, text, "$(var NAME) takes one argument name")
         if words[1] not in config:
@@ -250,11 +262,7 @@ class _Reader:
                 raise LaunchFileError(f"{at}: needs either name and value, or from (a parameters file)")
             if "from" in item:
                 path = _text(item, "from", at, config)
-                if not Path(path).is_file():  # relative to the working directory, as for ros2 launch
-                    raise LaunchFileError(
-                        f"{at}.from", path, "is not a file (relative paths start at the working directory)"
-                    )
-                node.parameters.append(("--params-file", str(Path(path).resolve())))
+                node.parameters.append(("--params-file", _params_file(path, config, f"{at}.from")))
                 continue
             pname = _text(item, "name", at, config)
             if "value" not in item:
@@ -273,6 +281,13 @@ class _Reader:
         if not isinstance(items, list):
             raise LaunchFileError(f"{where}.{key}", items, f"must be a list of {key} entries")
         return items
+
+
+def _params_file(path: str, config: Mapping[str, str], where: str) -> str:
+    """A `param: [{from: FILE}]` path: relative to the launch file's folder, and a regular file of YAML text."""
+    from ...base.paths import resolve_in_file
+
+    return str(resolve_in_file(path, config.get(DIRNAME, "."), where, "a parameters file (YAML)", LaunchFileError))
 
 
 def parse_launch_arguments(pairs: Sequence[str]) -> dict[str, str]:
@@ -301,7 +316,8 @@ def load_launch_file(path: str | Path, arguments: Mapping[str, str] | None = Non
         raise LaunchFileError(f"{path}: a launch file is one mapping `launch:` holding the list of actions")
     reader = _Reader()
     # Values given on the command line are set from the start, as ros2 launch sets them.
-    reader.actions(reader.children(data["launch"], "launch"), _Scope(dict(given), None), "launch")
+    root = _Scope({**given, DIRNAME: str(Path(path).resolve().parent)}, None)
+    reader.actions(reader.children(data["launch"], "launch"), root, "launch")
     declared = {a.name for a in reader.declared}
     unknown = sorted(set(given) - declared)
     if unknown:
@@ -315,4 +331,5 @@ def load_launch_file(path: str | Path, arguments: Mapping[str, str] | None = Non
                 "two nodes of one graph cannot share a name"
             )
         seen[node.full_name] = node.where
-    return LaunchDescription(str(path), reader.declared, reader.nodes)
+    values = {k: v for k, v in root.config.items() if k != DIRNAME}
+    return LaunchDescription(str(path), reader.declared, reader.nodes, values)
