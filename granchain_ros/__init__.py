@@ -1,3 +1,41 @@
 """granchain: digital twin of an ultrasonic granular-chain test rig (Yang, Hutchins et al. 2016)."""
 
 __version__ = "0.1.0"
+
+
+def _started_as_a_command() -> bool:
+    """Whether this process is one of granchain's entry points (`granchain`, `granchain-horn`, ...,
+    `python -m granchain_ros.cli`), not a program that imports the package."""
+    import os
+    import sys
+
+    name = os.path.basename(sys.argv[0]) if sys.argv else ""
+    if name == "granchain" or name.startswith("granchain-"):
+        return True
+    given = getattr(sys, "orig_argv", [])
+    return any(a == "-m" and b.startswith("granchain_ros.cli") for a, b in zip(given, given[1:], strict=False))
+
+
+def _leave_on_signal(signum: int, frame: object) -> None:
+    """SIGINT or SIGTERM while an entry point starts (its imports): one line, exit 130, nothing begun."""
+    import os
+
+    os.write(2, b"granchain: interrupted while starting; nothing was begun\n")
+    os._exit(130)
+
+
+def _install_start_up_handler() -> None:
+    """From the first instant of an entry point, before the heavy imports (numpy, numba, rclpy, dask):
+    a signal is one line and exit 130, not a KeyboardInterrupt traceback (or 143 for SIGTERM). The
+    commands replace the handler with their own (`base.outputs.Interrupts`, the nodes' rclpy) once
+    they have work to save."""
+    import signal
+    import threading
+
+    if _started_as_a_command() and threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            if signal.getsignal(sig) in (signal.default_int_handler, signal.SIG_DFL):
+                signal.signal(sig, _leave_on_signal)
+
+
+_install_start_up_handler()

@@ -22,7 +22,7 @@ from . import (
     sweep,
     view,
 )
-from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser
+from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser, apply_dask_arguments
 
 #: The subcommands, in the order `granchain --help` lists them.
 SUBCOMMANDS = (scenes, simulate, run, launch, graph, sweep, report, view, figures, replay, ingest,
@@ -84,6 +84,7 @@ def _main(argv: Sequence[str] | None) -> int:
     try:
         with Interrupts():  # SIGTERM stops a command as Ctrl-C does (the commands save what they computed)
             args = parse_arguments(argv)
+            apply_dask_arguments(args)
             return args.func(args)
     except InputError as exc:
         print(f"granchain: {exc.line()}", file=sys.stderr)

@@ -85,7 +85,11 @@ def held_outputs(
     from ..base.outputs import check_folder, check_output, hold_folder, hold_output
 
     claimed: dict[str, str] = {}
-    given = [(flag, path, False) for flag, path in files if path] + [(f, p, True) for f, p in folders if p]
+    given = [(flag, path, False) for flag, path in files if path is not None]
+    given += [(flag, path, True) for flag, path in folders if path is not None]
+    for flag, path, _folder in given:
+        if not str(path).strip():  # `--out ''` (an unset shell variable): it would write nothing, silently
+            raise OptionError(flag, path, "is empty; give the name of the output")
     for flag, path, folder in given:
         target = check_folder(path) if folder else check_output(path)
         if flag in images:
@@ -121,6 +125,13 @@ def check_simulation_memory(scene: Scene, solver: object | None = None) -> None:
         samples = int(scene.duration / scene.output_interval * (1 + 1e-12)) + 1
     else:
         samples = scene.time_grid(solver).samples
+    if samples < 2:  # only t = 0: the run would compute and write nothing
+        from ..base.errors import SceneError
+
+        every = scene.raw.get("output", {}).get("every", 1)
+        raise SceneError("output.every", every, f"keeps no sample after t = 0 in a duration of {scene.duration:g} s "
+                         f"(one sample every {scene.output_interval:g} s); give a smaller output.every or a longer "
+                         "duration")  # fmt: skip
     values = 3 * scene.spheres + 4
     check_memory(simulation_bytes(samples, scene.spheres), f"{scene.name}: {samples} output samples of {values} "
                  "values (t, u, v, force, horn_u, horn_v)", "shorten duration or keep fewer samples (a larger "
@@ -153,6 +164,20 @@ def add_scene_arguments(p: argparse.ArgumentParser, scene_help: str = "built-in 
 def add_dask_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--scheduler", metavar="tcp://HOST:8786", help="an existing Dask scheduler (default: local)")
     p.add_argument("--workers", type=positive_int, help="local worker processes (default: one per core)")
+    p.add_argument("--dashboard", metavar="[127.0.0.1:]PORT",
+                   help="serve the local cluster's Dask dashboard on 127.0.0.1:PORT (0: a free port) and print its "
+                   "address (default: no dashboard)")  # fmt: skip
+
+
+def apply_dask_arguments(args: argparse.Namespace) -> None:
+    """--dashboard checked (loopback, a free port; not with --scheduler) and set for the local cluster."""
+    if not hasattr(args, "dashboard"):
+        return
+    from ..studies.sweep import check_dashboard, use_dashboard
+
+    if args.dashboard is not None and getattr(args, "scheduler", None):
+        raise OptionError("--dashboard", args.dashboard, "goes with the local cluster; a --scheduler serves its own")
+    use_dashboard(check_dashboard(args.dashboard))
 
 
 def add_compression_argument(p: argparse.ArgumentParser) -> None:
@@ -163,7 +188,10 @@ def add_compression_argument(p: argparse.ArgumentParser) -> None:
 
 
 def check_record_options(args: argparse.Namespace) -> None:
-    """The options that only go with --record (--overwrite, --compression, --record-all, --record-topics) need it."""
+    """The options that only go with --record (--overwrite, --compression, --record-all, --record-topics) need it;
+    an empty --record (an unset shell variable) is refused rather than recording nothing."""
+    if args.record is not None and not args.record.strip():
+        raise OptionError("--record", args.record, "is empty; give the name of the recording")
     if args.record:
         return
     given = [("--overwrite", args.overwrite, "it replaces an existing recording"),

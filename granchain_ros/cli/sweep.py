@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from ..base.errors import OptionError
 from .common import EXIT_INTERRUPTED, add_dask_arguments, rows_bar
 
 
@@ -22,6 +23,8 @@ def run(args: argparse.Namespace) -> int:
     check_workers(args.workers)
     check_scheduler(args.scheduler)
     sweep = load_sweep(args.sweep)
+    if args.out is not None and not args.out.strip():  # `--out ''`: not the default name, silently
+        raise OptionError("--out", args.out, "is empty; give the results file, or leave --out out for SWEEP.parquet")
     out = args.out or str(Path(args.sweep).with_suffix(".parquet"))
     report = run_sweep(sweep, out, scheduler=args.scheduler, workers=args.workers,
                        progress=rows_bar(f"sweep {Path(args.sweep).name}"))  # fmt: skip

@@ -8,6 +8,7 @@ amplitudes, which are volts peak-to-peak at its output (as its front panel shows
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
@@ -99,6 +100,26 @@ def _text(value: Any, key: str) -> str:
     return value.strip()
 
 
+#: A VISA alias (a name the VISA library's configuration maps to an address).
+_ALIAS = re.compile(r"[A-Za-z_][A-Za-z0-9_.\-]*")
+
+
+def _address(value: Any, key: str) -> str:
+    """A VISA resource address (GPIB0::10::INSTR, USB0::...::INSTR, TCPIP0::host::INSTR, ...) or a VISA alias."""
+    from pyvisa import rname
+
+    text = _text(value, key)
+    if "::" not in text and _ALIAS.fullmatch(text):
+        return text
+    try:
+        rname.parse_resource_name(text)
+    except rname.InvalidResourceName as exc:
+        reason = str(exc).removeprefix(f"Could not parse {text}: ").strip() or "not a VISA resource name"
+        examples = "GPIB0::10::INSTR, USB0::0x0957::0x0407::SERIAL::INSTR or TCPIP0::192.168.1.10::inst0::INSTR"
+        raise LabError(key, text, f"is not a VISA address ({reason}); for example {examples}") from None
+    return text
+
+
 def _choice(value: Any, key: str, allowed: tuple[str, ...]) -> str:
     if value not in allowed:
         raise LabError(key, value, f"must be one of {', '.join(allowed)}")
@@ -109,7 +130,7 @@ def _generator(raw: dict, library: str) -> GeneratorConfig:
     p = "function_generator."
     _unknown(raw, ("driver", "address", "timeout", "load", "horn_gain", "limits"), p)
     driver = _choice(raw.get("driver", "agilent_33120a"), p + "driver", GENERATOR_DRIVERS)
-    address = _text(raw.get("address"), p + "address") if driver != "simulated" else str(raw.get("address", ""))
+    address = _address(raw.get("address"), p + "address") if driver != "simulated" else str(raw.get("address", ""))
     load = str(raw.get("load", "50")).upper()
     if load not in ("50", "INF"):
         raise LabError(p + "load", raw.get("load"), "must be 50 (ohm) or INF (high impedance)")
@@ -142,7 +163,7 @@ def _digitizer(raw: dict, library: str) -> DigitizerConfig:
     keys = ("driver", "address", "timeout", "acquisition_timeout", "sample_rate", "points", "trigger_level", "channels")
     _unknown(raw, keys, p)
     driver = _choice(raw.get("driver", "keysight_infiniivision"), p + "driver", DIGITIZER_DRIVERS)
-    address = _text(raw.get("address"), p + "address") if driver != "simulated" else str(raw.get("address", ""))
+    address = _address(raw.get("address"), p + "address") if driver != "simulated" else str(raw.get("address", ""))
     chans = _mapping(raw.get("channels"), p + "channels")
     if not chans:
         raise LabError(p + "channels", chans, "must name at least the output channel")
@@ -175,20 +196,29 @@ def _digitizer(raw: dict, library: str) -> DigitizerConfig:
     )
 
 
+LAB_KEYS = ("visa_library", "function_generator", "digitizer")
+
+
 def parse_lab(data: Any, path: str = "") -> LabConfig:
     """A checked `LabConfig` from parsed YAML."""
-    raw = _mapping(data, "lab")
+    if not isinstance(data, dict):  # not a lab file: named, its content not quoted
+        raise LabError(f"{path or 'lab'}: holds a {type(data).__name__}, not lab.yaml (a mapping of keys to values)")
+    raw = data
+    if raw and not any(key in LAB_KEYS for key in raw):  # not a lab file at all: named, its content not quoted
+        raise LabError(f"{path or 'lab'}: is not lab.yaml (none of its keys is {', '.join(LAB_KEYS)})")
     _unknown(raw, ("visa_library", "function_generator", "digitizer"), "")
     library = raw.get("visa_library", "") or ""
     if not isinstance(library, str):
         raise LabError(
             "visa_library", library, 'must be a string ("" : the default VISA; @py : pyvisa-py; @ivi; FILE.yaml@sim)'
         )
-    if library.endswith("@sim") and path and library != "@sim":
-        sim_file = Path(library[: -len("@sim")])
-        if not sim_file.is_absolute():  # relative to lab.yaml, like every other path in it
-            library = f"{(Path(path).parent / sim_file).resolve()}@sim"
-    check_library(library)
+    folder = str(Path(path).parent) if path else None
+    check_library(library, folder)  # its kind checked before anything reads or loads it
+    if library not in ("@sim", "@py", "@ivi", "") and path:  # a path relative to lab.yaml, like every other in it
+        if library.endswith("@sim"):
+            library = f"{(Path(folder) / library[: -len('@sim')]).resolve()}@sim"
+        elif "/" in library or "\\" in library:
+            library = str((Path(folder) / library).resolve())
     gen = raw.get("function_generator")
     dig = raw.get("digitizer")
     if gen is None and dig is None:

@@ -21,29 +21,56 @@ class InstrumentError(RuntimeError):
 LIBRARY_ALLOWED = '"" (the default VISA), @py (pyvisa-py), @ivi, a VISA library file, or FILE.yaml@sim (pyvisa-sim)'
 
 
-def check_library(library: str) -> None:
-    """Refuse (LabError, before any instrument is opened) a visa_library naming a file that is not there.
+#: Every VISA library exports these (VISA 5 / IVI-3.2); a shared object without them is not one.
+VISA_SYMBOLS = (b"viOpenDefaultRM", b"viOpen", b"viRead", b"viWrite")
+#: The headers of a shared library: ELF (Linux), Mach-O (macOS, 64-bit and universal), PE (Windows).
+_LIBRARY_MAGIC = (b"\x7fELF", b"\xcf\xfa\xed\xfe", b"\xca\xfe\xba\xbe", b"MZ")
 
-    A bare library name without a folder (``libvisa.so.7``) is left to the system's loader.
+
+def check_library(library: str, folder: str | None = None) -> None:
+    """Refuse (LabError, before any instrument is opened) a visa_library that is not what it says it is.
+
+    A pyvisa-sim file (`FILE.yaml@sim`) must be a regular .yaml file; a library path must be a
+    regular file that is a shared library (its header) exporting the VISA functions (their names
+    in its symbol table), checked by reading it, never by loading it (loading runs its code). A
+    relative path starts at `folder` (lab.yaml's). A bare library name without a folder
+    (``libvisa.so.7``) is left to the system's loader.
     """
-    from pathlib import Path
-
     from ..base.errors import LabError
+    from ..base.paths import resolve_in_file
 
     if library in ("", "@py", "@ivi", "@sim"):
         return
+    base = folder or "."
     if library.endswith("@sim"):
-        path, what = Path(library[: -len("@sim")]), "pyvisa-sim definitions file"
-    elif "@" in library:
+        resolve_in_file(library[: -len("@sim")], base, "visa_library", "a pyvisa-sim definitions file (FILE.yaml@sim)",
+                        LabError, suffixes=(".yaml", ".yml"))  # fmt: skip
+        return
+    if "@" in library:
         raise LabError("visa_library", library, f"has an unknown backend; must be {LIBRARY_ALLOWED}")
-    else:
-        path, what = Path(library), "VISA library"
-        if path.parent == Path("."):
-            return
-    if not path.exists():
-        raise LabError("visa_library", library, f"the {what} {path} does not exist; must be {LIBRARY_ALLOWED}")
-    if not path.is_file():
-        raise LabError("visa_library", library, f"the {what} {path} is not a file; must be {LIBRARY_ALLOWED}")
+    if "/" not in library and "\\" not in library:  # a bare name: the system's loader finds it
+        return
+    path = resolve_in_file(library, base, "visa_library", "a VISA library file", LabError)
+    if not _is_visa_library(path):
+        raise LabError("visa_library", library, f"{path} is not a VISA library (a shared library exporting "
+                       "viOpenDefaultRM); it was not loaded")  # fmt: skip
+
+
+def _is_visa_library(path: object) -> bool:
+    """Whether the file at `path` is a shared library that names the VISA functions (read, not loaded)."""
+    import mmap
+
+    try:
+        with open(path, "rb") as f:  # type: ignore[arg-type]
+            if not any(f.read(4).startswith(m) for m in _LIBRARY_MAGIC):
+                return False
+            f.seek(0, 2)
+            if f.tell() == 0:
+                return False
+            with mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as data:
+                return all(data.find(name + b"\x00") >= 0 for name in VISA_SYMBOLS)
+    except (OSError, ValueError):
+        return False
 
 
 def _reason(exc: BaseException) -> str:
@@ -69,7 +96,7 @@ def resource_manager(library: str = "") -> Any:
 
     try:
         return pyvisa.ResourceManager(library) if library else pyvisa.ResourceManager()
-    except (OSError, ValueError) as exc:
+    except Exception as exc:  # noqa: BLE001 - a library that loads but fails in pyvisa's hands: one line, whatever it raised
         raise InstrumentError(
             "VISA", "open library", f"cannot load VISA library {library or 'default'!r}: {_reason(exc)}"
         ) from None

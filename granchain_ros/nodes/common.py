@@ -439,6 +439,27 @@ def init_ros(args: list[str] | None = None) -> None:
             sys.stderr.flush()
 
 
+def _interrupt_by_raising() -> None:
+    """SIGINT and SIGTERM raise KeyboardInterrupt from here on (the start-up handler of `granchain_ros` exits at
+    once). rclpy.init chains its own handlers to these: a running node stops through its clean-up and exits 0."""
+    import signal
+    import threading
+
+    def interrupt(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, interrupt)
+
+
+def _interrupted_while_starting() -> int:
+    import sys
+
+    print("granchain: interrupted while starting; nothing was begun", file=sys.stderr)
+    return 130
+
+
 def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
     """Run one node until Ctrl-C or shutdown; bad parameters exit 2 with the reason, no traceback."""
     import sys
@@ -446,11 +467,14 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
     from ..base.env import set_environment_defaults
 
     set_environment_defaults()  # DDS on loopback unless the user says otherwise
+    _interrupt_by_raising()
     try:
         init_ros(args)
     except InputError as exc:  # a missing --params-file, ROS arguments rcl cannot parse: one line
         print(f"granchain: {exc.line()}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        return _interrupted_while_starting()
     node = None
     try:
         # The executor first: a Ctrl-C right after the node's first report must not land in its constructor.
@@ -461,7 +485,9 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
         print(f"granchain: {exc.line()}", file=sys.stderr)
         return 2
     except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        if node is None:  # before the node was made: nothing was begun
+            rclpy.try_shutdown()
+            return _interrupted_while_starting()
     except Exception:
         # rclpy's Ctrl-C handler shuts the context down; an executor building its wait set at that moment raises
         # RCLError ("the given context is not valid"): that is the same Ctrl-C, not a failure.

@@ -20,7 +20,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..base.errors import InputError, SceneError, shown
+from ..base.errors import InputError, SceneError
 from ..base.text_files import read_text
 from ..base.validation import number as _number
 from ..base.validation import whole_number as _integer
@@ -217,7 +217,9 @@ def _read_yaml(text: str, where: str) -> dict[str, Any]:
     if data is None:
         raise SceneError(f"{where}: the scene is empty; it needs at least chain, horn and wall")
     if not isinstance(data, dict):
-        raise SceneError(f"{where}: holds {shown(data)}; a scene must be a mapping of keys to values")
+        raise SceneError(f"{where}: holds a {type(data).__name__}, not a scene (a mapping of keys to values)")
+    if data and not any(key in _TOP_KEYS for key in data):  # not a scene at all: named, its content not quoted
+        raise SceneError(f"{where}: is not a scene file (none of its keys is a scene key: {', '.join(_TOP_KEYS)})")
     return data
 
 

@@ -25,6 +25,7 @@ import json
 import math
 import os
 import signal
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
@@ -101,19 +102,22 @@ def _values(spec: Any, key: str) -> list:
     return [spec]
 
 
+SWEEP_KEYS = ("scene", "grid", "list", "set", "batch")
+
+
 def parse_sweep(data: Any, path: str = "") -> Sweep:
     """A checked `Sweep` from parsed YAML (every row's scene is checked too, in `check_rows`)."""
     if not isinstance(data, dict):
-        raise SweepError("sweep", data, "must be a mapping with scene and grid or list")
+        kind = type(data).__name__
+        raise SweepError(f"{path or 'sweep'}: holds a {kind}, not a sweep (a mapping with scene and grid or list)")
+    if data and not any(key in SWEEP_KEYS for key in data):  # not a sweep at all: named, its content not quoted
+        raise SweepError(f"{path or 'sweep'}: is not a sweep file (none of its keys is {', '.join(SWEEP_KEYS)})")
     for key in data:
-        if key not in ("scene", "grid", "list", "set", "batch"):
+        if key not in SWEEP_KEYS:
             raise SweepError(key, data[key], "unknown key; known keys: scene, grid, list, set, batch")
     if "scene" not in data:
         raise SweepError("scene", None, "must name the base scene (built-in name or YAML file)")
-    name = str(data["scene"])
-    if path and not Path(name).is_absolute() and (Path(path).parent / name).is_file():
-        name = str(Path(path).parent / name)
-    base = scene_source(name)
+    base = scene_source(_scene_path(data["scene"], path))
     fixed = data.get("set") or {}
     if not isinstance(fixed, dict):
         raise SweepError("set", fixed, "must map scene keys to values")
@@ -133,10 +137,30 @@ def parse_sweep(data: Any, path: str = "") -> Sweep:
             raise SweepError("list", rows, "must be a list of mappings of scene keys to values")
         _check_row_count(len(rows), "list", path)
         keys = list(dict.fromkeys(k for r in rows for k in r))
+    both = [k for k in keys if k in fixed]
+    if both:  # the row's value would silently win over the fixed one
+        swept = "grid" if "grid" in data else "list"
+        raise SweepError(f"set.{both[0]}", fixed[both[0]], f"is also swept by {swept}; a key is either fixed in set "
+                         f"or swept in {swept}, not both")  # fmt: skip
     batch = data.get("batch", 8)
     if isinstance(batch, bool) or not isinstance(batch, int) or not 1 <= batch <= 10_000:
         raise SweepError("batch", batch, "must be a whole number from 1 to 10000")
     return Sweep(base=base, rows=[dict(r) for r in rows], keys=keys, batch=batch, path=path, fixed=dict(fixed))
+
+
+def _scene_path(name: Any, path: str) -> str:
+    """The sweep's `scene:`: a built-in scene's name, or a scene file (.yaml) relative to the sweep file, checked
+    to be a regular file before it is read."""
+    from ..base.paths import resolve_in_file
+    from ..physics.scene import builtin_scenes
+
+    if not isinstance(name, str):
+        raise SweepError("scene", name, "must name the base scene (built-in name or YAML file)")
+    if name in builtin_scenes():
+        return name
+    folder = Path(path).parent if path else Path.cwd()
+    kind = f"a built-in scene ({', '.join(builtin_scenes())}) or a scene file"
+    return str(resolve_in_file(name, folder, "scene", kind, SweepError, suffixes=(".yaml", ".yml")))
 
 
 def _check_row_count(count: int, key: str, path: str) -> None:
@@ -496,12 +520,48 @@ def _workers_ignore_sigint() -> Iterator[None]:
         signal.signal(signal.SIGINT, previous)
 
 
+#: The local cluster's dashboard: None (off) or the port on 127.0.0.1 it serves (0: any free one); `use_dashboard`.
+DASHBOARD: int | None = None
+LOOPBACK_HOSTS = ("127.0.0.1", "localhost")
+
+
+def check_dashboard(text: str | None) -> int | None:
+    """`--dashboard [127.0.0.1:]PORT` as the port (0: a free one); None: not given. Only loopback is served."""
+    if text is None:
+        return None
+    host, sep, port = text.rpartition(":")
+    if sep and host not in LOOPBACK_HOSTS:
+        raise OptionError("--dashboard", text, "serves on this machine only: PORT or 127.0.0.1:PORT (0: a free port)")
+    if not port.isdigit() or not 0 <= int(port) <= 65535:
+        raise OptionError("--dashboard", text, "must be PORT or 127.0.0.1:PORT, a port from 0 to 65535")
+    if int(port):
+        import socket
+
+        with socket.socket() as probe:
+            try:
+                probe.bind(("127.0.0.1", int(port)))
+            except OSError as exc:
+                raise OptionError("--dashboard", text, f"cannot serve there ({exc.strerror}); give another port, "
+                                  "or 0 for a free one") from None  # fmt: skip
+    return int(port)
+
+
+def use_dashboard(port: int | None) -> None:
+    """Serve the local cluster's dashboard on 127.0.0.1:`port` (0: a free port) from now on; None: no dashboard."""
+    global DASHBOARD
+    DASHBOARD = port
+
+
 def open_client(scheduler: str | None, workers: int) -> tuple[Any, Any]:
     """(client, local cluster or None): the Dask scheduler named, or `workers` local processes on 127.0.0.1.
 
     A scheduler that does not answer within CONNECT_TIMEOUT is an OptionError. Close both with
-    `close_client`.
+    `close_client`. The local cluster has no dashboard unless `use_dashboard` asked for one: Dask's
+    scheduler then still listens for HTTP, on a free port of 127.0.0.1, and serves no page there
+    (never 8787, so no warning that the port is taken); with a dashboard, its address is printed in
+    one line on stderr.
     """
+    import dask
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
@@ -510,10 +570,18 @@ def open_client(scheduler: str | None, workers: int) -> tuple[Any, Any]:
         except (OSError, ValueError, TimeoutError) as exc:
             raise OptionError("--scheduler", scheduler, f"no Dask scheduler answered within "
                               f"{CONNECT_TIMEOUT} s ({type(exc).__name__}: {exc})") from None  # fmt: skip
-    with _workers_ignore_sigint():
+    if DASHBOARD is None:
+        served = {"distributed.scheduler.http.routes": []}
+        http = {"dashboard_address": None, "scheduler_kwargs": {"dashboard": False, "dashboard_address": "127.0.0.1:0"}}
+    else:
+        served, http = {}, {"dashboard_address": f"127.0.0.1:{DASHBOARD}"}
+    with _workers_ignore_sigint(), dask.config.set(served):
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                               dashboard_address=None, silence_logs=50)  # fmt: skip
-    return Client(cluster), cluster
+                               silence_logs=50, **http)  # fmt: skip
+    client = Client(cluster)
+    if DASHBOARD is not None:
+        print(f"Dask dashboard: {client.dashboard_link}", file=sys.stderr, flush=True)
+    return client, cluster
 
 
 def close_client(client: Any, cluster: Any) -> None:

@@ -431,6 +431,118 @@ def test_vibrometer_exports_and_session_files(corpus, tmp_path):
     assert survivors(f) == before and not (f / "figs").exists() and not (tmp_path / "v.rrd").exists()
 
 
+SECRET = "TOP-SECRET-CONTENT: do not print me"  # YAML: a mapping whose one key is no known key
+
+
+def test_paths_inside_files_stay_where_they_belong_and_wrong_files_are_not_quoted(corpus, tmp_path):
+    f, keep = corpus, corpus / "keep.npz"
+    before = survivors(f)
+    secret = write(tmp_path, "secret.txt", SECRET + "\n")
+    write(tmp_path, "secret.yaml", SECRET.replace(":", "") + "\n")  # YAML that is one string, not a mapping
+    (tmp_path / "sub").mkdir()
+    cases = []
+    depth = "../" * len(tmp_path.parts)
+    sweeps = {
+        "passwd": (f"scene: {depth}etc/passwd\ngrid: {{damping: [0.1]}}", ("scene", "scene file (ending .yaml")),
+        "secret": ("scene: secret.txt\ngrid: {damping: [0.1]}", ("scene", "secret.txt")),
+        "secret-yaml": ("scene: ../secret.yaml\ngrid: {damping: [0.1]}", ("secret.yaml", "holds a str, not a scene")),
+        "secret-map": ("scene: ../secret.txt.yaml\ngrid: {damping: [0.1]}", ("secret.txt.yaml", "is not a scene file")),
+        "a-folder": ("scene: sub.yaml\ngrid: {damping: [0.1]}", "no such file"),
+        "device": ("scene: /dev/zero\ngrid: {damping: [0.1]}", "ending .yaml"),
+        "not-relative-to-cwd": ("scene: paper-3.yaml\ngrid: {damping: [0.1]}", "no such file"),
+    }  # fmt: skip
+    (tmp_path / "sub.yaml").mkdir()
+    for name, (body, said) in sweeps.items():
+        cases.append(case("sweep", write(tmp_path / "sub", f"sweep-{name}.yaml", body), "--out", tmp_path / "n.parquet",
+                          expect=said))  # fmt: skip
+    write(tmp_path, "secret.txt.yaml", SECRET + "\n")
+    cases.append(case("sweep", secret, "--out", tmp_path / "n.parquet", expect=("secret.txt", "is not a sweep file")))
+    cases.append(case("simulate", tmp_path / "secret.yaml", expect=("secret.yaml", "holds a str")))
+    cases.append(case("simulate", tmp_path / "secret.txt.yaml", expect=("secret.txt.yaml", "is not a scene file")))
+    lab_text = (Path(__file__).resolve().parents[2] / "docs" / "lab.example.yaml").read_text()
+    not_visa = write(tmp_path, "evil.so", b"\x7fELF" + b"\x00" * 60)  # a shared-library header, no VISA in it
+    import _json  # a real shared object (CPython's _json extension) that is not a VISA library
+
+    labs = {
+        "passwd-sim": (f'visa_library: "{depth}etc/passwd@sim"', ("visa_library", "FILE.yaml@sim")),
+        "secret-sim": ('visa_library: "secret.txt@sim"', ("visa_library", "ending .yaml")),
+        "evil-so": (f'visa_library: "{not_visa}"', ("visa_library", "is not a VISA library", "not loaded")),
+        "real-so": (f'visa_library: "{_json.__file__}"', ("visa_library", "is not a VISA library")),
+        "text-so": (f'visa_library: "{secret}"', ("visa_library", "is not a VISA library")),
+        "folder-so": (f'visa_library: "{tmp_path / "sub"}"', ("visa_library", "is a folder")),
+        "relative-so": ('visa_library: "./libvisa.so"', ("visa_library", "no such file")),
+    }  # fmt: skip
+    for name, (line, said) in labs.items():
+        lab = write(tmp_path, f"lab-{name}.yaml", lab_text.replace('visa_library: ""', line))
+        cases += [case("run", "paper-3", "--instruments", lab, "--dry-run", expect=said),
+                  case("run", "paper-3", "--instruments", lab, "--out", keep, expect=said)]  # fmt: skip
+    cases.append(case("run", "paper-3", "--instruments", secret, "--dry-run", expect=("secret.txt", "is not lab.yaml")))
+    cases.append(case("run", "paper-3", "--instruments", tmp_path / "secret.yaml", "--dry-run",
+                      expect=("secret.yaml", "holds a str")))  # fmt: skip
+    for address in ("NOT A VISA ADDRESS!!", "GPIB0::", "TCPIP0::::INSTR"):
+        text = lab_text.replace("address: GPIB0::10::INSTR", f'address: "{address}"')
+        lab = write(tmp_path, f"lab-address-{len(cases)}.yaml", text)
+        cases.append(case("run", "paper-3", "--instruments", lab, "--dry-run",
+                          expect=("lab error", "function_generator.address", "is not a VISA address")))  # fmt: skip
+    # A bag's files lie inside its folder: ../, an absolute path or a link out are refused, not read.
+    outside = write(tmp_path, "outside.mcap", (f / "session.mcap").read_bytes())
+    for name, listed in (("up", "../outside.mcap"), ("absolute", str(outside)), ("link", "link.mcap")):
+        bag = tmp_path / f"bag-{name}"
+        bag.mkdir()
+        (bag / "link.mcap").symlink_to(outside)
+        write(bag, "metadata.yaml", "rosbag2_bagfile_information:\n  version: 8\n  storage_identifier: mcap\n"
+              f"  relative_file_paths: ['{listed}']\n")  # fmt: skip
+        replay = ("run", "paper-3", "--source", f"replay:{bag}", "--out", keep)
+        figures = ("figures", bag, "--out", f / "figs")
+        for argv in (("inspect", bag), ("view", bag, "--out", tmp_path / "v.rrd"), figures, replay):
+            cases.append(case(*argv, expect=("outside the bag folder", f"bag-{name}")))
+    # A measured drive that is not a record: refused by its kind, not quoted.
+    for name, record in (("text", secret), ("passwd", f"{depth}etc/passwd"), ("folder", tmp_path / "sub")):
+        scene = write(tmp_path, f"measured-{name}.yaml", "chain: {spheres: 3, radius: 0.5e-3, material: chrome_steel}\n"
+                      f"horn: {{material: chrome_steel, drive: {{measured: '{record}', frequency: 73.0e3}}}}\n"
+                      "wall: {material: acrylic}\nduration: 100.0e-6\n")  # fmt: skip
+        cases.append(case("simulate", scene, expect=Path(record).name))
+    results = run_batch(cases, tmp_path)
+    check(cases, results)
+    leaked = [" ".join(c["argv"]) for c, r in zip(cases, results, strict=True) if SECRET[:10] in r["err"] + r["out"]]
+    assert not leaked, f"quoted the content of a file that is not what was expected: {leaked}"
+    assert not any("root:" in r["err"] for r in results)
+    assert survivors(f) == before and not (f / "figs").exists() and not (tmp_path / "v.rrd").exists()
+
+
+def test_no_silent_success(corpus, tmp_path):
+    f, keep = corpus, corpus / "keep.npz"
+    before = survivors(f)
+    both = write(tmp_path, "both.yaml", "scene: paper-3\nset: {chain.spheres: 4}\ngrid: {chain.spheres: [2, 3]}\n")
+    both_list = write(tmp_path, "both-list.yaml", "scene: paper-3\nset: {damping: 0.1}\nlist: [{damping: 0.2}]\n")
+    good = write(tmp_path, "good.yaml", "scene: paper-3\ngrid: {chain.spheres: [2, 3]}\nset: {duration: 20.0e-6}\n")
+    cases = [
+        case("simulate", "paper-6", "--set", "duration=2e-5", "--set", "output.every=100001", "--out",
+             tmp_path / "o.npz", expect=("scene error", "output.every = 100001", "keeps no sample")),
+        case("simulate", "paper-3", "--set", "duration=2e-5", "--set", "output.every=20001", "--out", keep,
+             expect="output.every"),
+        case("figures", "paper-3", "--set", "duration=2e-5", "--set", "output.every=20001", "--out", f / "figs",
+             expect="output.every"),
+        case("simulate", "paper-3", "--out", "", expect=("option error", "--out = ''", "is empty")),
+        case("simulate", "paper-3", "--plot", " ", expect=("--plot", "is empty")),
+        case("run", "paper-3", "--out", "", expect=("--out", "is empty")),
+        case("run", "paper-3", "--record", "", expect=("--record", "is empty")),
+        case("figures", "paper-3", "--out", "", expect=("--out", "is empty")),
+        case("view", f / "session.mcap", "--out", "", expect=("--out", "is empty")),
+        case("sweep", good, "--out", "", expect=("--out", "is empty")),
+        case("report", "paper", "--out", "", expect=("--out", "is empty")),
+        case("sweep", both, "--out", tmp_path / "n.parquet", expect=("sweep error", "set.chain.spheres = 4", "grid")),
+        case("sweep", both_list, "--out", tmp_path / "n.parquet", expect=("set.damping", "also swept by list")),
+        case("sweep", good, "--dashboard", "0.0.0.0:8787", expect=("--dashboard", "127.0.0.1:PORT")),
+        case("sweep", good, "--dashboard", "eighty", expect="--dashboard"),
+        case("sweep", good, "--dashboard", "70000", expect="--dashboard"),
+        case("sweep", good, "--dashboard", "0", "--scheduler", "tcp://127.0.0.1:1", expect="goes with the local"),
+    ]  # fmt: skip
+    check(cases, run_batch(cases, tmp_path))
+    assert survivors(f) == before and not (f / "figs").exists()
+    assert not (tmp_path / "o.npz").exists() and not (tmp_path / "n.parquet").exists()
+
+
 # --------------------------------------------------------------------------- node executables
 
 

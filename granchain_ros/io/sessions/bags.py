@@ -13,10 +13,13 @@ import yaml
 
 from ...base.errors import FileError
 from ...base.outputs import check_output, hold_output
+from ...base.paths import inside
 from .common import SessionError, open_file
 from .schemas import type_hash
 
 BAG_METADATA = "metadata.yaml"
+#: A bag's metadata.yaml is a few kB per topic; a larger one is not one.
+METADATA_MAX_BYTES = 4 * 2**20
 
 
 @dataclass(frozen=True)
@@ -113,10 +116,14 @@ def session_files(path: str | Path) -> list[Path]:
         hint = f"; `granchain recover {first[0]} salvaged.mcap` salvages it" if first else ""
         raise SessionError(f"{path}: is a folder without {BAG_METADATA} (an unfinished bag, or not a bag){hint}")
     try:
+        if metadata.stat().st_size > METADATA_MAX_BYTES:
+            raise ValueError("too large")
         info = yaml.safe_load(metadata.read_text())["rosbag2_bagfile_information"]
         storage = str(info.get("storage_identifier", "mcap"))
-        names = [str(n) for n in info["relative_file_paths"]]
-    except (OSError, yaml.YAMLError, TypeError, KeyError, AttributeError, UnicodeDecodeError):
+        names = list(info["relative_file_paths"])
+        if not all(isinstance(n, str) for n in names):
+            raise TypeError("a file name that is not text")
+    except (OSError, ValueError, yaml.YAMLError, TypeError, KeyError, AttributeError, UnicodeDecodeError):
         raise SessionError(f"{metadata}: is not a rosbag2 metadata file (rosbag2_bagfile_information with "
                            "relative_file_paths)") from None  # fmt: skip
     if storage != "mcap":
@@ -126,6 +133,9 @@ def session_files(path: str | Path) -> list[Path]:
     files = []
     for name in names:
         file = path / name
+        if os.path.isabs(name) or ".." in Path(name).parts or not inside(file, path):
+            raise SessionError(f"{path}: its {BAG_METADATA} lists {name!r}, which is outside the bag folder; a bag's "
+                               "files lie inside it")  # fmt: skip
         if not file.is_file():
             alternative = path / Path(name).name  # rosbag2 of some releases lists paths with the bag's name
             if not alternative.is_file():

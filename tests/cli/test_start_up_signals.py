@@ -1,0 +1,56 @@
+"""SIGINT and SIGTERM from the first instant of every entry point: one line, exit 130, no traceback.
+
+The signal is sent at a state, not after a time: `python -X importtime` writes a line to stderr as each
+module's import finishes, so the test waits for the line of a heavy import (numpy, rclpy, the command's
+own package) and signals then, while the rest of the imports are still to come. A node that is already
+spinning stops cleanly with exit 0 (tests/cli/test_hostile_inputs.py); here it is still starting.
+"""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+
+import pytest
+
+NODE = "import sys; sys.argv[0] = {name!r}; from granchain_ros.nodes.{module} import main; sys.exit(main())"
+ENTRY_POINTS = {
+    "simulate": ["-m", "granchain_ros.cli", "simulate", "paper-10", "--set", "duration=0.1", "--out", "{tmp}/v.npz"],
+    "run --record": ["-m", "granchain_ros.cli", "run", "paper-3", "--record", "{tmp}/r.mcap"],
+    "sweep": ["-m", "granchain_ros.cli", "sweep", "{tmp}/s.yaml", "--out", "{tmp}/s.parquet"],
+    "launch": ["-m", "granchain_ros.cli", "launch", "{tmp}/none.launch.yaml"],
+    "granchain-horn": ["-c", NODE.format(name="granchain-horn", module="horn")],
+    "granchain-recorder": ["-c", NODE.format(name="granchain-recorder", module="recorder")],
+}
+#: The import whose line the signal waits for (each is imported by every entry point above).
+STATES = [(" numpy", signal.SIGINT), (" numpy", signal.SIGTERM), (" granchain_ros.base.errors", signal.SIGTERM)]
+
+
+def signalled_at(argv: list[str], state: str, sig: signal.Signals) -> tuple[int, list[str], str]:
+    proc = subprocess.Popen([sys.executable, "-X", "importtime", *argv], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+    seen = []
+    for line in proc.stderr:
+        seen.append(line)
+        if line.rstrip().endswith(state):
+            break
+    else:
+        pytest.fail(f"{state!r} was never imported: {''.join(seen)[-800:]}")
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=60)
+    lines = [line for line in "".join(seen).splitlines() + err.splitlines() if not line.startswith("import time:")]
+    return proc.returncode, lines, out
+
+
+@pytest.mark.parametrize("state, sig", STATES, ids=[f"{s.name}-at{st.replace(' ', '-')}" for st, s in STATES])
+@pytest.mark.parametrize("entry", list(ENTRY_POINTS))
+def test_a_signal_while_an_entry_point_starts_is_one_line_and_exit_130(tmp_path, entry, state, sig):
+    (tmp_path / "s.yaml").write_text("scene: paper-3\ngrid: {chain.spheres: [2, 3]}\n")
+    (tmp_path / "none.launch.yaml").write_text("launch: []\n")
+    argv = [a.format(tmp=tmp_path) for a in ENTRY_POINTS[entry]]
+    code, lines, out = signalled_at(argv, state, sig)
+    assert code == 130, lines
+    assert lines == ["granchain: interrupted while starting; nothing was begun"], lines
+    assert "Traceback" not in out
+    assert not (tmp_path / "v.npz").exists() and not (tmp_path / "s.parquet").exists()
