@@ -11,8 +11,18 @@ from __future__ import annotations
 import reprlib
 from typing import Any
 
+
+class _Repr(reprlib.Repr):
+    """reprlib's bounded repr, with numpy's scalars shown as the numbers they are (0.01, not np.float64(0.01))."""
+
+    def repr1(self, x: Any, level: int) -> str:
+        if type(x).__module__ == "numpy" and getattr(x, "ndim", None) == 0 and hasattr(x, "item"):
+            x = x.item()
+        return super().repr1(x, level)
+
+
 #: repr() of a bad value, bounded (a YAML alias bomb must not turn into a gigabyte of message).
-_REPR = reprlib.Repr()
+_REPR = _Repr()
 _REPR.maxlevel, _REPR.maxdict, _REPR.maxlist, _REPR.maxtuple, _REPR.maxset = 3, 8, 8, 8, 8
 _REPR.maxstring, _REPR.maxother, _REPR.maxlong = 240, 240, 60
 _NO_VALUE = object()

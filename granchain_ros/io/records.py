@@ -96,7 +96,7 @@ def _read_session(path: Path, sensitivity: float | None) -> Record:
         found.sort(key=lambda b: b[1])
         c_start, c_rate = found[0][0], found[0][2]
         if not c_rate > 0:
-            raise FileError(f"{path}: vibrometer/{channel}/velocity has a sample rate of {c_rate!r} Hz")
+            raise FileError(f"{path}: vibrometer/{channel}/velocity has a sample rate of {float(c_rate)!r} Hz")
         count = 0
         for i, (stamp, sequence, block_rate, samples) in enumerate(found):
             if sequence != found[0][1] + i:

@@ -54,18 +54,46 @@ def _fail(path: Path, problem: str) -> ExportError:
     return ExportError(f"{path}: {problem}")
 
 
+#: The lowest sample rate read as a vibrometer's [Hz]: a slower time column is in another unit, or not a vibrometer's.
+MIN_SAMPLE_RATE = 100e3
+#: Time units a column's header may name (`time_us`, `t [ms]`, `Time (s)`), in seconds.
+TIME_UNITS = {"s": 1.0, "sec": 1.0, "ms": 1e-3, "us": 1e-6, "µs": 1e-6, "μs": 1e-6, "usec": 1e-6, "ns": 1e-9}
+#: Units a header may name that are no unit granchain reads a vibrometer's time in: refused, never read as seconds.
+_OTHER_UNITS = ("min", "mins", "minutes", "h", "hr", "hrs", "hours", "ps", "fs", "ks", "d", "days", "samples")
+
+
+def time_unit(path: Path, header: str) -> float:
+    """Seconds per unit of a time column whose header is `header` (`time_us`, `t [ms]`, `Zeit (s)`: 1 when it names
+    no unit); a unit granchain does not know is refused, never read as seconds."""
+    bracketed = re.search(r"[\[(]\s*([^\])]*?)\s*[\])]\s*$", header)
+    suffix = re.fullmatch(r"\s*[A-Za-z]+_([^\W_]+)\s*", header)
+    unit = bracketed.group(1) if bracketed else suffix.group(1) if suffix else ""
+    if not unit or (not bracketed and unit.lower() not in TIME_UNITS and unit.lower() not in _OTHER_UNITS):
+        return 1.0
+    factor = None if unit in ("Ms", "MS") else TIME_UNITS.get(unit.lower())
+    if factor is None:
+        raise _fail(path, f"its time column's header {header!r} names a unit granchain does not read; name it in "
+                    "s, ms, us or ns (time_us, t [ms], ...)")  # fmt: skip
+    return factor
+
+
 def _uniform(path: Path, t: np.ndarray) -> tuple[float, float]:
-    """(start, sample rate) of a time column, after checking it increases at a constant step."""
+    """(start, sample rate) of a time column [s], after checking it increases at a constant step that a vibrometer
+    samples at (at least MIN_SAMPLE_RATE)."""
     if len(t) < 2:
         raise _fail(path, f"needs at least two samples, has {len(t)}")
     steps = np.diff(t)
     if not np.all(steps > 0):
         i = int(np.flatnonzero(steps <= 0)[0])
-        raise _fail(path, f"time does not increase at sample {i + 1} ({t[i]!r} s then {t[i + 1]!r} s)")
-    dt = (t[-1] - t[0]) / (len(t) - 1)
+        raise _fail(path, f"time does not increase at sample {i + 1} ({float(t[i])!r} s then {float(t[i + 1])!r} s)")
+    dt = float((t[-1] - t[0]) / (len(t) - 1))
     if np.max(np.abs(steps - dt)) > 1e-6 * dt + 1e-15:
         i = int(np.argmax(np.abs(steps - dt)))
-        raise _fail(path, f"sampling is not uniform: step {steps[i]!r} s at sample {i + 1}, mean {dt!r} s")
+        raise _fail(path, f"sampling is not uniform: step {float(steps[i])!r} s at sample {i + 1}, mean {dt!r} s")
+    if 1.0 / dt < MIN_SAMPLE_RATE:
+        raise _fail(path, f"its time column steps {dt:g} s ({1.0 / dt:g} Hz), slower than any vibrometer samples "
+                    f"(at least {MIN_SAMPLE_RATE / 1e3:g} kHz): is the time in another unit? In seconds, or with a "
+                    "header naming its unit (time_us, t [ms])")  # fmt: skip
     # Time stamps written as decimals carry about 12 significant digits of the rate; rounding there
     # gives back the instrument's rate (10 MHz, not 9.99999999999e6).
     return float(t[0]), float(f"{1.0 / dt:.12g}")
@@ -191,7 +219,7 @@ def _read_csv(path: Path) -> Export:
                 data[i, j] = value(cell)
             except ValueError:
                 raise _fail(path, f"line {n}, column {j + 1} holds {cell.strip()!r}, which is not a number") from None
-    t = _finite(path, "time", data[:, 0])
+    t = _finite(path, "time", data[:, 0]) * (time_unit(path, header[0]) if header else 1.0)
     start, rate = _uniform(path, t)
     return Export(path, start, rate, _name_channels(path, list(data[:, 1:].T), header[1:] if header else None))
 

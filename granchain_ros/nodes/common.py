@@ -104,6 +104,12 @@ def unheard(node: Node) -> None:
         node.destroy_publisher(publisher)
 
 
+#: A parameter every node reads at start (not declared): true refuses a parameter the node does not have.
+STRICT_PARAMETERS = "strict_parameters"
+#: Set by `spin_node`: this process runs one node (its executable), so every parameter given is meant for it.
+_ONE_NODE_PROCESS = False
+
+
 class GranchainNode(Node):
     """A node with checked parameters and a health status on /diagnostics.
 
@@ -172,7 +178,35 @@ class GranchainNode(Node):
                 # shutdown does not call the subclass's destroy_node on a half-built node.
                 Node.destroy_node(self)
                 raise error from None
+        if _ONE_NODE_PROCESS:  # a process of several nodes (granchain run) gives each the others' parameters too
+            self._unknown_parameters(parameters)
         return parameters(self)
+
+    def _unknown_parameters(self, parameters: type[NodeParameters]) -> None:
+        """A parameter given (command line, params file) that this node does not have: a WARN naming the nearest one
+        it has (rclpy would ignore it silently, so a typo in a params file changed nothing); with the parameter
+        `strict_parameters:=true` a ParameterError instead."""
+        import difflib
+
+        node = self.get_name()
+        strict = self._parameter_overrides.get(STRICT_PARAMETERS)
+        strict_value = strict.value if strict is not None else False
+        if not isinstance(strict_value, bool):
+            Node.destroy_node(self)
+            raise ParameterError(f"{node}: {STRICT_PARAMETERS}", strict_value, "must be true or false")
+        declared = set(self._parameters) | {STRICT_PARAMETERS}
+        given = [n for n in self._parameter_overrides if not n.startswith("qos_overrides.")]
+        known = [spec.name for spec in parameters.table]
+        for name in sorted(n for n in given if n not in declared):
+            nearest = difflib.get_close_matches(name, known, n=1, cutoff=0.0)
+            hint = f"the nearest it has is {nearest[0]}" if nearest else "it has none"
+            if strict_value:
+                value = self._parameter_overrides[name].value
+                Node.destroy_node(self)
+                raise ParameterError(f"{node}: {name}", value, f"is not a parameter of this node ({hint}); "
+                                     f"{STRICT_PARAMETERS} is true")  # fmt: skip
+            self.get_logger().warning(f"unknown parameter {name} is ignored ({hint}); "
+                                      f"-p {STRICT_PARAMETERS}:=true refuses it instead")  # fmt: skip
 
     def _values(self, pending: Sequence[Parameter] = ()) -> dict[str, Any]:
         """Every declared parameter's value by name, `pending` ones as they would be; overrides or defaults
@@ -479,6 +513,8 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
     try:
         # The executor first: a Ctrl-C right after the node's first report must not land in its constructor.
         executor = rclpy.get_global_executor()
+        global _ONE_NODE_PROCESS
+        _ONE_NODE_PROCESS = True
         node = factory()
         rclpy.spin(node, executor)
     except InputError as exc:  # a parameter refused at start: one line, no traceback

@@ -98,6 +98,8 @@ def check(cases: list[dict], results: list[dict]) -> None:
         lines = r["err"].splitlines()
         if r["seconds"] > SECONDS:
             problems.append(f"{shown}: took {r['seconds']:.1f} s")
+        if "np.float" in r["err"] + r["out"] or "np.int" in r["err"] + r["out"]:
+            problems.append(f"{shown}: a number printed as numpy's repr: {r['err'][-300:]!r}")
         if c["ok"] and r["rc"] == 0:
             if "Traceback" in r["err"]:
                 problems.append(f"{shown}: exit 0 with a traceback")
@@ -567,6 +569,15 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
         ("granchain-chain", "--params-file", str(tmp_path / "missing.yaml")): "missing.yaml: no such file",
         ("granchain-chain", "-p", "scene:=nowhere"): "scene",
         ("granchain-visualiser", "-p", f"rrd:={tmp_path / 'missing' / 'v.rrd'}"): "rrd",
+        (
+            "granchain-vibrometer",
+            "-p",
+            "nosuchparam:=3",
+            "-p",
+            "strict_parameters:=true",
+        ): "vibrometer: nosuchparam = 3: is not a parameter of this node",
+        ("granchain-horn", "-p", "duraton:=1.0", "-p", "strict_parameters:=true"): "the nearest it has is duration",
+        ("granchain-horn", "-p", "strict_parameters:=3"): "strict_parameters = 3: must be true or false",
     }
     valid = [("granchain-function-generator", "-p", "frequency:=73000"), ("granchain-horn", "-p", "duration:=1"),
              ("granchain-spectrum", "-p", "window:=1")]  # fmt: skip
@@ -589,6 +600,44 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
         if proc.returncode != 0 or "Traceback" in err or "error" in err.lower():
             problems.append(f"{' '.join(args)}: after Ctrl-C exit {proc.returncode}: {err[-500:]}")
     assert not problems, "\n".join(problems)
+
+
+def test_an_unknown_node_parameter_is_a_warning_naming_the_nearest_one(tmp_path):
+    params = write(tmp_path, "lab.yaml", "/**:\n  ros__parameters:\n    bitz: 12\n")  # a typo in a params file
+    proc = subprocess.Popen([str(BIN / "granchain-vibrometer"), "--ros-args", "-p", "nosuchparam:=3", "--params-file",
+                             str(params)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+    try:
+        warned = [wait_for(proc, "\n") for _ in range(2)]
+    finally:
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=SECONDS)
+    assert "[WARN]" in warned[0] and "unknown parameter bitz is ignored (the nearest it has is bits)" in warned[0]
+    assert "unknown parameter nosuchparam is ignored" in warned[1] and "strict_parameters:=true" in warned[1]
+    # The node may still be starting (130, one line) or already spinning (0, a clean stop).
+    assert proc.returncode in (0, 130) and "Traceback" not in err
+
+
+def test_the_dask_dashboard_is_off_unless_asked_for_and_then_one_line_on_loopback(tmp_path):
+    import socket
+
+    sweep = write(tmp_path, "s.yaml", "scene: paper-3\ngrid: {chain.spheres: [2, 3]}\nset: {duration: 20.0e-6}\n")
+    with socket.socket() as taken:  # Dask's default port taken: no warning, for no dashboard is served
+        try:
+            taken.bind(("127.0.0.1", 8787))
+            taken.listen()
+        except OSError:
+            pass  # taken already, by another process: the same case
+        off = granchain("sweep", str(sweep), "--out", str(tmp_path / "off.parquet"), "--workers", "1")
+        out, err = off.communicate(timeout=120)
+    assert off.returncode == 0, err
+    assert "dashboard:" not in (out + err).lower() and "8787" not in err
+    assert all(line.startswith("sweep s.yaml [") for line in err.splitlines()), err  # the progress bar only
+    on = granchain("sweep", str(sweep), "--out", str(tmp_path / "on.parquet"), "--workers", "1", "--dashboard", "0")
+    out, err = on.communicate(timeout=120)
+    assert on.returncode == 0, err
+    said = [line for line in err.splitlines() if "dashboard" in line.lower()]
+    assert len(said) == 1 and said[0].startswith("Dask dashboard: http://127.0.0.1:"), err
+    assert all(line.startswith(("sweep s.yaml [", "Dask dashboard: ")) for line in err.splitlines()), err
 
 
 # --------------------------------------------------------------------------- concurrency and signals

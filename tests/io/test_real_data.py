@@ -2,6 +2,7 @@
 
 import io
 import random
+import re
 
 import numpy as np
 import pytest
@@ -294,3 +295,28 @@ def test_random_bytes_in_every_format_are_one_clear_error(tmp_path):
             with pytest.raises(ExportError) as failure:
                 read_export(path, sensitivity=1.0)
             assert "\n" not in failure.value.line()
+
+
+@pytest.mark.parametrize(
+    ("header", "step", "scale"),
+    [("time_us", 0.1, 1e-6), ("t [ms]", 1e-4, 1e-3), ("Time (s)", 1e-7, 1.0), ("t_ns", 100.0, 1e-9), ("t", 1e-7, 1.0)],
+)
+def test_a_time_column_whose_header_names_its_unit_is_converted(tmp_path, header, step, scale):
+    t = np.arange(200) * step
+    path = tmp_path / "unit.csv"
+    path.write_text(f"{header},v\n" + "".join(f"{float(x)!r},{np.sin(i / 7)}\n" for i, x in enumerate(t)))
+    export = read_export(path)
+    assert export.sample_rate == pytest.approx(1 / (step * scale), rel=1e-9)
+    assert export.start == 0.0
+
+
+@pytest.mark.parametrize(
+    ("header", "step", "said"),
+    [("time [min]", 1e-7, "names a unit granchain does not read"), ("t_h", 1e-7, "names a unit"),
+     ("time_us", 1e4, "slower than any vibrometer"), ("t", 0.01, "(100 Hz), slower than any vibrometer")],
+)  # fmt: skip
+def test_a_time_unit_that_is_unknown_or_implausible_is_refused(tmp_path, header, step, said):
+    path = tmp_path / "unit.csv"
+    path.write_text(f"{header},v\n" + "".join(f"{i * step!r},{i}\n" for i in range(50)))
+    with pytest.raises(ExportError, match=re.escape(said)):
+        read_export(path)
