@@ -9,6 +9,9 @@ def _started_as_a_command() -> bool:
     import os
     import sys
 
+    multiprocessing = sys.modules.get("multiprocessing")
+    if multiprocessing is not None and multiprocessing.parent_process() is not None:
+        return False  # a worker process (a sweep's Dask worker) that inherited the command's argv
     name = os.path.basename(sys.argv[0]) if sys.argv else ""
     if name == "granchain" or name.startswith("granchain-"):
         return True
@@ -19,7 +22,13 @@ def _started_as_a_command() -> bool:
 def _leave_on_signal(signum: int, frame: object) -> None:
     """SIGINT or SIGTERM while an entry point starts (its imports): one line, exit 130, nothing begun."""
     import os
+    import sys
 
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except Exception:  # noqa: BLE001, S110 - a stream being written when the signal came: leave it
+            pass
     os.write(2, b"granchain: interrupted while starting; nothing was begun\n")
     os._exit(130)
 

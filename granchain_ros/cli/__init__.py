@@ -61,7 +61,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run one subcommand; bad input is one line and exit 2, a fault exit 1, Ctrl-C exit 130."""
     import os
 
-    code = _main(argv)
+    code = _main(argv, argv is None)
     if argv is None:  # the program itself: its outputs are written
         sys.stdout.flush()
         sys.stderr.flush()
@@ -74,13 +74,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     return code
 
 
-def _main(argv: Sequence[str] | None) -> int:
+def _main(argv: Sequence[str] | None, program: bool = False) -> int:
     from ..base.env import set_environment_defaults
     from ..base.errors import InputError, SimulationError
     from ..base.outputs import Interrupts
     from ..instruments.visa import InstrumentError
 
     set_environment_defaults()
+    if program:  # from here on a signal outside the command's own handling exits 130 (what it wrote is flushed)
+        _exit_on_signal()
     try:
         with Interrupts():  # SIGTERM stops a command as Ctrl-C does (the commands save what they computed)
             args = parse_arguments(argv)
