@@ -520,10 +520,8 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
     except InputError as exc:  # a parameter refused at start: one line, no traceback
         print(f"granchain: {exc.line()}", file=sys.stderr)
         return 2
-    except (KeyboardInterrupt, ExternalShutdownException):
-        if node is None:  # before the node was made: nothing was begun
-            rclpy.try_shutdown()
-            return _interrupted_while_starting()
+    except (KeyboardInterrupt, ExternalShutdownException):  # from its first report on, the node is up: a clean stop
+        pass
     except Exception:
         # rclpy's Ctrl-C handler shuts the context down; an executor building its wait set at that moment raises
         # RCLError ("the given context is not valid"): that is the same Ctrl-C, not a failure.

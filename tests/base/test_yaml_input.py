@@ -150,7 +150,7 @@ def test_empty_and_non_mapping_scenes_name_the_file(tmp_path):
     with pytest.raises(SceneError, match="empty.yaml: the scene is empty"):
         load_scene(str(path))
     path.write_text("- a\n- list\n")
-    with pytest.raises(SceneError, match=r"empty.yaml: holds \['a', 'list'\]; a scene must be a mapping"):
+    with pytest.raises(SceneError, match=r"empty.yaml: holds a list, not a scene \(a mapping"):
         load_scene(str(path))
 
 

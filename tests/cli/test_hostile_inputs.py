@@ -613,8 +613,7 @@ def test_an_unknown_node_parameter_is_a_warning_naming_the_nearest_one(tmp_path)
         out, err = proc.communicate(timeout=SECONDS)
     assert "[WARN]" in warned[0] and "unknown parameter bitz is ignored (the nearest it has is bits)" in warned[0]
     assert "unknown parameter nosuchparam is ignored" in warned[1] and "strict_parameters:=true" in warned[1]
-    # The node may still be starting (130, one line) or already spinning (0, a clean stop).
-    assert proc.returncode in (0, 130) and "Traceback" not in err
+    assert proc.returncode == 0 and "Traceback" not in err  # the node is up (it has reported): a clean stop
 
 
 def test_the_dask_dashboard_is_off_unless_asked_for_and_then_one_line_on_loopback(tmp_path):
