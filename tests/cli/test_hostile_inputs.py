@@ -498,6 +498,13 @@ def test_paths_inside_files_stay_where_they_belong_and_wrong_files_are_not_quote
         figures = ("figures", bag, "--out", f / "figs")
         for argv in (("inspect", bag), ("view", bag, "--out", tmp_path / "v.rrd"), figures, replay):
             cases.append(case(*argv, expect=("outside the bag folder", f"bag-{name}")))
+    bomb = tmp_path / "bag-bomb"  # an alias bomb in a bag's metadata: refused, never expanded
+    bomb.mkdir()
+    laughs = "".join(f"l{i}: &l{i} [{', '.join([f'*l{i - 1}'] * 10)}]\n" for i in range(1, 9))
+    write(bomb, "metadata.yaml", f"l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n{laughs}rosbag2_bagfile_information:\n"
+          "  storage_identifier: *l8\n  relative_file_paths: *l8\n")  # fmt: skip
+    cases += [case("inspect", bomb, expect="is not a rosbag2 metadata file"),
+              case("view", bomb, "--out", tmp_path / "v.rrd", expect="is not a rosbag2 metadata file")]  # fmt: skip
     # A measured drive that is not a record: refused by its kind, not quoted.
     for name, record in (("text", secret), ("passwd", f"{depth}etc/passwd"), ("folder", tmp_path / "sub")):
         scene = write(tmp_path, f"measured-{name}.yaml", "chain: {spheres: 3, radius: 0.5e-3, material: chrome_steel}\n"

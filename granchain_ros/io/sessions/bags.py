@@ -119,9 +119,9 @@ def session_files(path: str | Path) -> list[Path]:
         if metadata.stat().st_size > METADATA_MAX_BYTES:
             raise ValueError("too large")
         info = yaml.safe_load(metadata.read_text())["rosbag2_bagfile_information"]
-        storage = str(info.get("storage_identifier", "mcap"))
+        storage = info.get("storage_identifier", "mcap")
         names = list(info["relative_file_paths"])
-        if not all(isinstance(n, str) for n in names):
+        if not isinstance(storage, str) or not all(isinstance(n, str) for n in names):  # (str() of an alias bomb)
             raise TypeError("a file name that is not text")
     except (OSError, ValueError, yaml.YAMLError, TypeError, KeyError, AttributeError, UnicodeDecodeError):
         raise SessionError(f"{metadata}: is not a rosbag2 metadata file (rosbag2_bagfile_information with "
