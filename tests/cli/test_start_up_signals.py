@@ -54,3 +54,22 @@ def test_a_signal_while_an_entry_point_starts_is_one_line_and_exit_130(tmp_path,
     assert lines == ["granchain: interrupted while starting; nothing was begun"], lines
     assert "Traceback" not in out
     assert not (tmp_path / "v.npz").exists() and not (tmp_path / "s.parquet").exists()
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_recording_signalled_as_soon_as_it_exists_is_a_valid_session(tmp_path, sig):
+    import time
+
+    from granchain_ros.io.sessions.inspection import inspect_session
+
+    path = tmp_path / "r.mcap"
+    argv = [sys.executable, "-m", "granchain_ros.cli", "run", "paper-3", "--duration", "50e-3", "--record", str(path)]
+    proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not path.exists():  # the state: the recorder has opened its file
+        assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
+        time.sleep(0.002)
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "Traceback" not in err, err
+    assert inspect_session(path).complete  # finished, not merely recoverable
