@@ -23,7 +23,7 @@ from . import (
     sweep,
     view,
 )
-from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser
+from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser, apply_dask_arguments
 
 #: The subcommands, in the order `granchain --help` lists them.
 SUBCOMMANDS = (scenes, simulate, run, launch, graph, sweep, report, view, figures, replay, ingest,
@@ -62,7 +62,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run one subcommand; bad input is one line and exit 2, a fault exit 1, Ctrl-C exit 130."""
     import os
 
-    code = _main(argv)
+    code = _main(argv, argv is None)
     if argv is None:  # the program itself: its outputs are written
         sys.stdout.flush()
         sys.stderr.flush()
@@ -75,16 +75,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     return code
 
 
-def _main(argv: Sequence[str] | None) -> int:
+def _main(argv: Sequence[str] | None, program: bool = False) -> int:
     from ..base.env import set_environment_defaults
     from ..base.errors import InputError, SimulationError
     from ..base.outputs import Interrupts
     from ..instruments.visa import InstrumentError
 
     set_environment_defaults()
+    if program:  # from here on a signal outside the command's own handling exits 130 (what it wrote is flushed)
+        _exit_on_signal()
     try:
         with Interrupts():  # SIGTERM stops a command as Ctrl-C does (the commands save what they computed)
             args = parse_arguments(argv)
+            apply_dask_arguments(args)
             return args.func(args)
     except InputError as exc:
         print(f"granchain: {exc.line()}", file=sys.stderr)

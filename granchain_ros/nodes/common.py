@@ -104,6 +104,12 @@ def unheard(node: Node) -> None:
         node.destroy_publisher(publisher)
 
 
+#: A parameter every node reads at start (not declared): true refuses a parameter the node does not have.
+STRICT_PARAMETERS = "strict_parameters"
+#: Set by `spin_node`: this process runs one node (its executable), so every parameter given is meant for it.
+_ONE_NODE_PROCESS = False
+
+
 class GranchainNode(Node):
     """A node with checked parameters and a health status on /diagnostics.
 
@@ -172,7 +178,35 @@ class GranchainNode(Node):
                 # shutdown does not call the subclass's destroy_node on a half-built node.
                 Node.destroy_node(self)
                 raise error from None
+        if _ONE_NODE_PROCESS:  # a process of several nodes (granchain run) gives each the others' parameters too
+            self._unknown_parameters(parameters)
         return parameters(self)
+
+    def _unknown_parameters(self, parameters: type[NodeParameters]) -> None:
+        """A parameter given (command line, params file) that this node does not have: a WARN naming the nearest one
+        it has (rclpy would ignore it silently, so a typo in a params file changed nothing); with the parameter
+        `strict_parameters:=true` a ParameterError instead."""
+        import difflib
+
+        node = self.get_name()
+        strict = self._parameter_overrides.get(STRICT_PARAMETERS)
+        strict_value = strict.value if strict is not None else False
+        if not isinstance(strict_value, bool):
+            Node.destroy_node(self)
+            raise ParameterError(f"{node}: {STRICT_PARAMETERS}", strict_value, "must be true or false")
+        declared = set(self._parameters) | {STRICT_PARAMETERS}
+        given = [n for n in self._parameter_overrides if not n.startswith("qos_overrides.")]
+        known = [spec.name for spec in parameters.table]
+        for name in sorted(n for n in given if n not in declared):
+            nearest = difflib.get_close_matches(name, known, n=1, cutoff=0.0)
+            hint = f"the nearest it has is {nearest[0]}" if nearest else "it has none"
+            if strict_value:
+                value = self._parameter_overrides[name].value
+                Node.destroy_node(self)
+                raise ParameterError(f"{node}: {name}", value, f"is not a parameter of this node ({hint}); "
+                                     f"{STRICT_PARAMETERS} is true")  # fmt: skip
+            self.get_logger().warning(f"unknown parameter {name} is ignored ({hint}); "
+                                      f"-p {STRICT_PARAMETERS}:=true refuses it instead")  # fmt: skip
 
     def _values(self, pending: Sequence[Parameter] = ()) -> dict[str, Any]:
         """Every declared parameter's value by name, `pending` ones as they would be; overrides or defaults
@@ -439,6 +473,27 @@ def init_ros(args: list[str] | None = None) -> None:
             sys.stderr.flush()
 
 
+def _interrupt_by_raising() -> None:
+    """SIGINT and SIGTERM raise KeyboardInterrupt from here on (the start-up handler of `granchain_ros` exits at
+    once). rclpy.init chains its own handlers to these: a running node stops through its clean-up and exits 0."""
+    import signal
+    import threading
+
+    def interrupt(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, interrupt)
+
+
+def _interrupted_while_starting() -> int:
+    import sys
+
+    print("granchain: interrupted while starting; nothing was begun", file=sys.stderr)
+    return 130
+
+
 def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
     """Run one node until Ctrl-C or shutdown; bad parameters exit 2 with the reason, no traceback."""
     import sys
@@ -446,21 +501,26 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
     from ..base.env import set_environment_defaults
 
     set_environment_defaults()  # DDS on loopback unless the user says otherwise
+    _interrupt_by_raising()
     try:
         init_ros(args)
     except InputError as exc:  # a missing --params-file, ROS arguments rcl cannot parse: one line
         print(f"granchain: {exc.line()}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        return _interrupted_while_starting()
     node = None
     try:
         # The executor first: a Ctrl-C right after the node's first report must not land in its constructor.
         executor = rclpy.get_global_executor()
+        global _ONE_NODE_PROCESS
+        _ONE_NODE_PROCESS = True
         node = factory()
         rclpy.spin(node, executor)
     except InputError as exc:  # a parameter refused at start: one line, no traceback
         print(f"granchain: {exc.line()}", file=sys.stderr)
         return 2
-    except (KeyboardInterrupt, ExternalShutdownException):
+    except (KeyboardInterrupt, ExternalShutdownException):  # from its first report on, the node is up: a clean stop
         pass
     except Exception:
         # rclpy's Ctrl-C handler shuts the context down; an executor building its wait set at that moment raises
