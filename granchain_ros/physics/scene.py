@@ -83,6 +83,7 @@ _TOP_KEYS = (
     "output",
     "vibrometer",
     "calibration",  # provenance of a calibrated scene (granchain calibrate); read, kept, not checked
+    "design",  # provenance of a designed scene (granchain design); read, kept, not checked
 )
 
 
@@ -499,6 +500,8 @@ def scene_from_dict(data: Mapping[str, Any], folder: str | Path | None = None) -
         raw["horn"]["drive"]["measured"] = measured.path
     if data.get("calibration") is not None and not isinstance(data["calibration"], dict):
         raise SceneError("calibration", data["calibration"], "is the provenance granchain calibrate writes: a mapping")
+    if data.get("design") is not None and not isinstance(data["design"], dict):
+        raise SceneError("design", data["design"], "is the provenance granchain design writes: a mapping")
     if "contact_damping" in effects:
         raw["damping"] = damping
     if "precompression" in effects:
