@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from . import (
     bench,
     calibrate,
+    design,
     figures,
     graph,
     ingest,
@@ -26,7 +27,7 @@ from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser
 
 #: The subcommands, in the order `granchain --help` lists them.
 SUBCOMMANDS = (scenes, simulate, run, launch, graph, sweep, report, view, figures, replay, ingest,
-               inspection, recover, calibrate, bench)  # fmt: skip
+               inspection, recover, calibrate, design, bench)  # fmt: skip
 
 
 def build_parser() -> OneLineParser:

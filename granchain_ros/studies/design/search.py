@@ -62,6 +62,7 @@ class Margin:
     precompression: float
     grid: np.ndarray  # (levels, levels) peak output [m/s] where the target holds, NaN where it does not
     meets: np.ndarray  # (levels, levels) bool
+    levels: tuple = MARGIN_LEVELS  # rows: drive amplitude, columns: precompression
 
 
 @dataclass
@@ -72,6 +73,9 @@ class Verification:
     contacts: dict[str, float]
     agrees: bool
     reasons: list[str]
+    t: np.ndarray | None = None  # the verification run's output grid [s] and velocities [m/s], for the figures
+    horn_v: np.ndarray | None = None
+    output: np.ndarray | None = None
 
 
 @dataclass
@@ -418,7 +422,7 @@ def verify_scene(target: Target, scene: Scene, searched: Candidate) -> Verificat
     if target.elastic and max(contacts.values(), default=0.0) > 1.0:
         where = max(contacts, key=contacts.get)
         reasons.append(f"elastic: {contacts[where]:.3g}x the yield onset at the {where} contact")
-    return Verification(VERIFY_METHOD, VERIFY_RTOL, m, contacts, not reasons, reasons)
+    return Verification(VERIFY_METHOD, VERIFY_RTOL, m, contacts, not reasons, reasons, r.t, r.horn_v, r.output)
 
 
 def _choose(result: DesignResult, base: dict, folder: Path | None, finalists: int, verify: bool) -> None:

@@ -1,0 +1,89 @@
+"""What `granchain design` prints: the search, the design against its verification side by side, the margin."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .search import DesignResult
+
+_PARAMS = {
+    "chain.spheres": ("spheres", "{:d}", 1),
+    "chain.radius": ("radius", "{:.4g} mm", 1e3),
+    "chain.material": ("spheres of", "{}", None),
+    "wall.material": ("wall", "{}", None),
+    "precompression": ("precompression", "{:.4g} N", 1),
+    "damping": ("damping", "{:.4g} N s/m", 1),
+    "horn.drive.amplitude": ("tip amplitude", "{:.4g} um", 1e6),
+    "horn.drive.cycles": ("cycles", "{:d}", 1),
+    "horn.drive.frequency": ("drive frequency", "{:.5g} kHz", 1e-3),
+}
+
+
+def _shown(key: str, value: Any) -> str:
+    label, fmt, scale = _PARAMS.get(key, (key, "{}", None))
+    return f"{label} {fmt.format(value if scale is None else (value * scale if scale != 1 else value))}"
+
+
+def _contacts(c: dict[str, float]) -> str:
+    return ", ".join(f"{k} {v:.2f}" for k, v in sorted(c.items())) or "-"
+
+
+def _num(x: Any, fmt: str) -> str:
+    return "-" if x is None else fmt.format(x)
+
+
+def summary_lines(result: DesignResult) -> list[str]:
+    t = result.target
+    met = sum(1 for c in result.candidates if c.meets)
+    lines = [f"target: {t.describe()} (base scene {t.scene})",
+             f"search: {len(result.candidates)} candidates in the study ({result.evaluated} run now, "
+             f"{result.rounds} rounds, {result.timings.get('search', 0.0):.1f} s), {met} meet the target; "
+             f"study {result.study_name} in {result.study_url}"]  # fmt: skip
+    for c, why in result.finalists:
+        lines.append(f"  finalist {c.number}: peak {c.peak:.3g} m/s: {why}")
+    shown = result.design or result.closest
+    if shown is None:
+        return lines
+    lines.append(("design: " if result.found else "closest candidate: ")
+                 + ", ".join(_shown(k, v) for k, v in shown.params.items()))  # fmt: skip
+    if result.found:
+        v = result.verification
+        vm = v.metrics if v else {}
+        lines += ["", f"| measured on | search (verlet batch) | verification ({v.method} rtol {v.rtol:g})|"
+                  if v else "| measured on | search (verlet batch) |", "|---|---|---|"]  # fmt: skip
+        def us(x: Any) -> str:
+            return "-" if x is None else f"{x * 1e6:.4g}"
+
+        rows = [
+            ("locking order", _num(shown.metrics.get("locking_order"), "f/{}"), _num(vm.get("locking_order"), "f/{}")),
+            ("impulse period [us]", us(shown.metrics.get("impulse_period")), us(vm.get("impulse_period"))),
+            ("peak output [m/s]", f"{shown.peak:.4g}", _num(vm.get("peak_output_velocity"), "{:.4g}")),
+            ("contacts / yield onset", _contacts(shown.metrics.get("contacts", {})), _contacts(v.contacts if v else {})),
+        ]  # fmt: skip
+        for label, a, b in rows:
+            lines.append(f"| {label} | {a} | {b} |")
+        if result.margin is not None:
+            m = result.margin
+            lines.append("")
+            lines.append(f"margin: the target holds for drive amplitude +-{m.amplitude:.0%} and precompression "
+                         f"+-{m.precompression:.0%} ({m.meets.sum()} of {m.meets.size} grid points; "
+                         f"{m.level:.0%} of the box asked)")  # fmt: skip
+    return lines
+
+
+def lab_line(scene: Any, lab: Any | None) -> str:
+    """The design's drive as a lab.yaml / generator line where the drive chain is known (--lab)."""
+    d = scene.drive
+    if lab is None or lab.function_generator is None:
+        return (f"lab: burst {d.frequency:.6g} Hz, {d.cycles} cycles, tip amplitude {d.amplitude * 1e6:.4g} um "
+                "(give --lab LAB.yaml for the generator's Vpp: it needs the horn's gain)")  # fmt: skip
+    from ...instruments.lab import check_burst, drive_amplitude
+
+    g = lab.function_generator
+    vpp = drive_amplitude(d.amplitude, g)
+    line = f"lab: function_generator: {{frequency: {d.frequency:.6g}, cycles: {d.cycles}, amplitude: {vpp:.4g}}}  # Vpp"
+    try:
+        check_burst(d.frequency, d.cycles, vpp, g)
+    except Exception as exc:  # noqa: BLE001 - a lab limit: say it, the design stands
+        line += f" (past the lab's limits: {exc})"
+    return line
