@@ -26,8 +26,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--scene", metavar="SCENE", help="base scene (built-in or a calibrated YAML); replaces the "
                    "target's scene")  # fmt: skip
     p.add_argument("--lab", metavar="LAB.yaml", help="the lab's instruments: print the generator's drive line")
-    p.add_argument("--out", default="DESIGN.yaml", metavar="DESIGN.yaml", help="the design as a scene "
-                   "(default DESIGN.yaml); the closest candidate goes to DESIGN.closest.yaml when none meets")  # fmt: skip
+    p.add_argument("--out", default="DESIGN.yaml", metavar="DESIGN.yaml", help="the design as a scene (default "
+                   "DESIGN.yaml); the closest candidate goes to DESIGN.closest.yaml when none meets")  # fmt: skip
     p.add_argument("--report", metavar="DIR", help="figures: trade-off front, margin map, waveform and spectrum")
     add_dask_arguments(p)
     p.set_defaults(func=run)

@@ -45,12 +45,16 @@ def _integral(v: np.ndarray, dt: float) -> np.ndarray:
 
 
 def screen_contacts(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray, last_v: np.ndarray) -> dict:
-    """Horn and wall contacts' excess over the yield onset from the batch's three channels."""
+    """Horn and wall contacts' excess over the yield onset from the batch's three channels (and the sphere contact
+    of a 2-sphere chain)."""
     d0 = chain_constants(scene).static_overlap
     dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
     horn = float(np.max(d0[0] + _integral(horn_v, dt) - _integral(first_v, dt)))
     wall = float(np.max(d0[-1] + _integral(last_v, dt)))
-    return contact_excess(scene, {"horn": horn, "wall": wall})
+    peaks = {"horn": horn, "wall": wall}
+    if scene.spheres == 2:  # the one interior contact is between the two channels kept
+        peaks["sphere"] = float(np.max(d0[1] + _integral(first_v, dt) - _integral(last_v, dt)))
+    return contact_excess(scene, peaks)
 
 
 def full_contacts(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> dict:

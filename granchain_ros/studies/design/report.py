@@ -51,6 +51,7 @@ def summary_lines(result: DesignResult) -> list[str]:
         vm = v.metrics if v else {}
         lines += ["", f"| measured on | search (verlet batch) | verification ({v.method} rtol {v.rtol:g})|"
                   if v else "| measured on | search (verlet batch) |", "|---|---|---|"]  # fmt: skip
+
         def us(x: Any) -> str:
             return "-" if x is None else f"{x * 1e6:.4g}"
 
@@ -58,7 +59,8 @@ def summary_lines(result: DesignResult) -> list[str]:
             ("locking order", _num(shown.metrics.get("locking_order"), "f/{}"), _num(vm.get("locking_order"), "f/{}")),
             ("impulse period [us]", us(shown.metrics.get("impulse_period")), us(vm.get("impulse_period"))),
             ("peak output [m/s]", f"{shown.peak:.4g}", _num(vm.get("peak_output_velocity"), "{:.4g}")),
-            ("contacts / yield onset", _contacts(shown.metrics.get("contacts", {})), _contacts(v.contacts if v else {})),
+            ("contacts / yield onset", _contacts(shown.metrics.get("contacts", {})),
+             _contacts(v.contacts if v else {})),
         ]  # fmt: skip
         for label, a, b in rows:
             lines.append(f"| {label} | {a} | {b} |")

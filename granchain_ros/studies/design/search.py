@@ -152,24 +152,32 @@ def binding_constraint(target: Target, candidates: list[Candidate]) -> str:
     if alone.get("elastic"):
         best = min(alone["elastic"], key=lambda c: c.violations["elastic"])
         where = max(best.metrics["contacts"], key=best.metrics["contacts"].get)
-        return (f"elastic: every {_train(target)} found with the peak asked ({len(alone['elastic'])} candidates) "
-                f"needs {1 + best.violations['elastic']:.2f}x the yield onset at the {where} contact")
+        return (
+            f"elastic: every {_train(target)} found with the peak asked ({len(alone['elastic'])} candidates) "
+            f"needs {1 + best.violations['elastic']:.2f}x the yield onset at the {where} contact"
+        )
     if alone.get("peak"):
         best = max(alone["peak"], key=lambda c: c.peak)
         bound = f">= {target.peak_min:g}" if target.peak_min is not None else f"<= {target.peak_max:g}"
-        return (f"peak: the {_train(target)}s found that meet the other constraints ({len(alone['peak'])}) peak at "
-                f"most {best.peak:.3g} m/s; {bound} m/s was asked")
+        return (
+            f"peak: the {_train(target)}s found that meet the other constraints ({len(alone['peak'])}) peak at "
+            f"most {best.peak:.3g} m/s; {bound} m/s was asked"
+        )
     if alone.get(shape):
         orders: dict[Any, int] = {}
         for c in alone[shape]:
             orders[c.metrics.get("locking_order")] = orders.get(c.metrics.get("locking_order"), 0) + 1
         found = ", ".join(f"{'f/' + str(k) if k else 'none'}: {n}" for k, n in sorted(orders.items(), key=str))
-        return (f"{shape}: no candidate that meets the other constraints shows the {_train(target)} "
-                f"({len(alone[shape])} candidates; locking orders found {found})")
+        return (
+            f"{shape}: no candidate that meets the other constraints shows the {_train(target)} "
+            f"({len(alone[shape])} candidates; locking orders found {found})"
+        )
     counts = {n: sum(1 for c in ran if c.violations[n] > 0) for n in names}
     worst = max(counts, key=counts.get)
-    return (f"{worst}: {counts[worst]} of {len(ran)} candidates miss it, and no candidate meets all but one "
-            f"constraint (misses: {', '.join(f'{n} {k}' for n, k in counts.items())})")
+    return (
+        f"{worst}: {counts[worst]} of {len(ran)} candidates miss it, and no candidate meets all but one "
+        f"constraint (misses: {', '.join(f'{n} {k}' for n, k in counts.items())})"
+    )
 
 
 # -- the study ----------------------------------------------------------------------------------
@@ -356,6 +364,10 @@ def _scene(base: dict, folder: Path | None, params: dict, provenance: dict | Non
     data = scene_data(base, params)
     if provenance is not None:
         data["design"] = provenance
+        what = "The closest candidate of" if provenance.get("closest_candidate") else "Designed by"
+        data["name"] = f"{data.get('name', 'scene')}-design"
+        data["description"] = (f"{what} granchain design for {provenance['target_summary']} on {base.get('name')} "
+                               "(its design: section holds the target, the margin and the verification).")
     return scene_from_dict(data, folder)
 
 
@@ -432,7 +444,9 @@ def _choose(result: DesignResult, base: dict, folder: Path | None, finalists: in
     result.closest = min(ran, key=lambda c: c.score) if ran else None
     started = time.perf_counter()
     top = []
-    for c in meeting[:finalists]:
+    for c in meeting[: 3 * finalists]:  # full runs until `finalists` pass every contact (at most 3x that many)
+        if len(top) >= finalists:
+            break
         contacts = _full_check(_scene(base, folder, c.params)) if target.elastic else {}
         if target.elastic and max(contacts.values(), default=0.0) > 1.0:
             where = max(contacts, key=contacts.get)
@@ -472,8 +486,8 @@ def _choose(result: DesignResult, base: dict, folder: Path | None, finalists: in
     if not result.found:
         result.binding = _binding_after(result, meeting, top, robust)
         if result.closest is not None:
-            result.closest_scene = _scene(base, folder, result.closest.params,
-                                          {"closest_candidate": True, **provenance(result, result.closest)})  # fmt: skip
+            section = {"closest_candidate": True, **provenance(result, result.closest)}
+            result.closest_scene = _scene(base, folder, result.closest.params, section)
 
 
 def _binding_after(result: DesignResult, meeting: list, top: list, robust: bool) -> str:
@@ -485,9 +499,11 @@ def _binding_after(result: DesignResult, meeting: list, top: list, robust: bool)
     if robust and all(result.margins[c.number].level < 1.0 for c in top):
         best = max(top, key=lambda c: result.margins[c.number].level)
         m = result.margins[best.number]
-        return (f"robustness: the best {_train(target)} found holds for +-{m.amplitude:.0%} drive amplitude and "
-                f"+-{m.precompression:.0%} precompression; +-{target.robust_amplitude:.0%} and "
-                f"+-{target.robust_precompression:.0%} were asked")
+        return (
+            f"robustness: the best {_train(target)} found holds for +-{m.amplitude:.0%} drive amplitude and "
+            f"+-{m.precompression:.0%} precompression; +-{target.robust_amplitude:.0%} and "
+            f"+-{target.robust_precompression:.0%} were asked"
+        )
     return "verification: " + "; ".join(why for _, why in result.finalists if why.startswith("verification"))
 
 
@@ -500,6 +516,7 @@ def provenance(result: DesignResult, c: Candidate | None = None) -> dict[str, An
     section: dict[str, Any] = {
         "target": {k: t.raw[k] for k in ("target", "constraints", "robustness", "search") if k in t.raw},
         "target_file": t.path or None,
+        "target_summary": t.describe(),
         "achieved": {
             "locking_order": c.metrics.get("locking_order"),
             "impulse_period": c.metrics.get("impulse_period"),
@@ -507,8 +524,12 @@ def provenance(result: DesignResult, c: Candidate | None = None) -> dict[str, An
             "yield_onset_fraction": {k: round(float(v), 4) for k, v in c.metrics.get("contacts", {}).items()},
         },
         "seed": result.seed,
-        "study": {"url": result.study_url, "name": result.study_name, "trial": c.number,
-                  "candidates": len(result.candidates)},  # fmt: skip
+        "study": {
+            "url": result.study_url,
+            "name": result.study_name,
+            "trial": c.number,
+            "candidates": len(result.candidates),
+        },  # fmt: skip
         "version": __version__,
     }
     margin = result.margins.get(c.number)

@@ -102,7 +102,9 @@ class Target:
     raw: dict = field(default_factory=dict)
 
     def describe(self) -> str:
-        parts = [f"f/{self.order}" if self.order else f"period {self.period * 1e6:.4g} us +-{self.period_tolerance:.0%}"]
+        parts = [
+            f"f/{self.order}" if self.order else f"period {self.period * 1e6:.4g} us +-{self.period_tolerance:.0%}"
+        ]
         if self.peak_min is not None:
             parts.append(f"peak >= {self.peak_min:g} m/s")
         if self.peak_max is not None:

@@ -1,0 +1,155 @@
+"""granchain design (issue 25): a known answer found, an impossible target refused, a resumed study, bad target files,
+DESIGN.yaml under simulate and run. Tiny budgets and 400 us runs: seconds each."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from granchain_ros.cli import main
+from granchain_ros.physics.scene import load_scene
+from granchain_ros.studies.design import design, load_target, search
+from granchain_ros.studies.design.evaluate import evaluate_scenes
+
+SHORT = 400.0e-6
+
+
+def _target(tmp_path, text: str, name: str = "target.yaml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+KNOWN = """\
+scene: paper-6
+duration: 400.0e-6
+target:
+  order: {order}
+  peak: {{min: {peak}}}
+constraints: {{elastic: true, max_tip_amplitude: 3.0e-6}}
+search:
+  spheres: 2
+  tip_amplitude: [0.3e-6, 0.8e-6]
+robustness: {{amplitude: 0.05, precompression: 0.1}}
+"""
+
+
+@pytest.fixture(scope="module")
+def known(tmp_path_factory):
+    """A measured scene (2 spheres at 0.5 um: its order and peak), then a design asking for them."""
+    scene = load_scene("paper-6", {"chain.spheres": 2, "horn.drive.amplitude": 0.5e-6, "duration": SHORT})
+    [measured] = evaluate_scenes([{**scene.raw}])
+    folder = tmp_path_factory.mktemp("known")
+    path = _target(folder, KNOWN.format(order=measured["locking_order"], peak=0.8 * measured["peak_output_velocity"]))
+    result = design(path, budget=16, round_size=8, seed=1, study=f"sqlite:///{folder / 'study.db'}")
+    out = folder / "DESIGN.yaml"
+    if result.found:
+        out.write_text(result.design_yaml())
+    return measured, result, out
+
+
+def test_a_target_with_a_known_answer_is_found(known):
+    measured, result, _ = known
+    assert measured["locking_order"] == 2 and measured["peak_output_velocity"] == pytest.approx(0.3052, rel=0.01)
+    assert result.found, result.binding
+    d = result.design
+    assert d.metrics["locking_order"] == 2
+    assert d.peak >= 0.8 * measured["peak_output_velocity"]
+    assert max(d.metrics["contacts"].values()) < 1.0  # every contact, the interior one included (a full run)
+    assert set(d.metrics["contacts"]) == {"horn", "sphere", "wall"}
+    v = result.verification
+    assert v.agrees and v.method == "dop853" and v.metrics["locking_order"] == 2
+    assert v.metrics["peak_output_velocity"] == pytest.approx(d.peak, rel=0.05)
+    assert result.margin.level == 1.0 and result.margin.meets.all()
+    assert 0.3e-6 <= d.params["horn.drive.amplitude"] <= 0.8e-6
+
+
+def test_design_yaml_runs_under_simulate_and_run(known, capsys):
+    _, result, out = known
+    scene = load_scene(str(out))
+    assert scene.raw["design"]["achieved"]["locking_order"] == 2
+    assert scene.raw["design"]["verification"]["agrees"] is True
+    assert scene.raw["design"]["seed"] == 1
+    assert scene.spheres == 2
+    assert main(["simulate", str(out)]) == 0
+    assert "(f/2)" in capsys.readouterr().out
+    assert main(["run", str(out), "--duration", "40e-6"]) == 0
+
+
+def test_an_impossible_target_exits_1_naming_the_binding_constraint(tmp_path, capsys):
+    # f/2 at 0.5 m/s from 2 spheres needs about 0.8 um, where the contact between the spheres is past its yield onset.
+    path = _target(tmp_path, KNOWN.format(order=2, peak=0.5).replace("[0.3e-6, 0.8e-6]", "[0.6e-6, 1.2e-6]"))
+    out = tmp_path / "DESIGN.yaml"
+    code = main(["design", str(path), "--budget", "8", "--round", "8", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 1
+    line = [x for x in err.splitlines() if x.startswith("granchain: no design")][0]
+    assert re.search(r"elastic: every f/2 train found .* needs 1\.\d\dx the yield onset at the sphere contact", line)
+    assert not out.exists()
+    closest = load_scene(str(tmp_path / "DESIGN.closest.yaml"))
+    assert closest.raw["design"]["closest_candidate"] is True
+
+
+def test_an_interrupted_design_resumes_without_repeating_a_candidate(tmp_path, monkeypatch):
+    path = _target(tmp_path, KNOWN.format(order=2, peak=0.25).replace("spheres: 2", "spheres: [2, 3]"))
+    common = dict(budget=16, round_size=8, seed=7, verify=False, study_name="resume")
+    whole = design(path, study=f"sqlite:///{tmp_path / 'whole.db'}", **common)
+    assert whole.evaluated == 16 and not whole.interrupted
+    first = design(path, study=f"sqlite:///{tmp_path / 'cut.db'}", keep_going=lambda: False, **common)
+    assert first.interrupted and first.evaluated == 8 and len(first.candidates) == 8
+    ran = []
+    original = search.evaluate_scenes
+    monkeypatch.setattr(search, "evaluate_scenes", lambda datas: ran.extend(datas) or original(datas))
+    resumed = design(path, study=f"sqlite:///{tmp_path / 'cut.db'}", **common)
+    assert resumed.evaluated == 8 and len(resumed.candidates) == 16
+    done_before = [c.params for c in first.candidates]
+    searched = ran[:8]  # the one round run now (the margin grid of the finalists comes after it)
+    assert all(d["horn"]["drive"]["amplitude"] != p["horn.drive.amplitude"] for d in searched for p in done_before)
+    assert [c.params for c in resumed.candidates] == [c.params for c in whole.candidates]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("target: {order: 0}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.order = 0: must be a whole number from 1 to 12"),
+        ("target: {order: 2}\nsearch: {sphere: [2, 3], tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: search.sphere = [2, 3]: is not a key here; allowed: spheres, "),
+        ("target: {order: 2}\nsearch: {material: unobtainium, tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: search.material = 'unobtainium': must be a material name or a list of them: chrome_steel"),
+        ("target: {order: 2}\nconstraints: {max_tip_amplitude: 1.0e-6}\nsearch: {tip_amplitude: [1e-7, 2e-6]}\n",
+         "target error: search.tip_amplitude = [1e-07, 2e-06]: goes past constraints.max_tip_amplitude = 1e-06 m"),
+        ("target: {order: 2, period: {value: 2.7e-5}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target = {'order': 2, 'period': {'value': 2.7e-05}}: needs exactly one of order"),
+        ("target: {order: 2}\ntarget: {order: 3}\n", "target error: "),
+        ("- just a list\n", "target error: "),
+    ],
+)  # fmt: skip
+def test_bad_target_files_give_one_line_and_exit_2(tmp_path, capsys, text, expected):
+    path = _target(tmp_path, text)
+    assert main(["design", str(path), "--out", str(tmp_path / "D.yaml")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("granchain: " + expected), err
+    assert not (tmp_path / "D.yaml").exists()
+
+
+def test_design_help_lists_every_flag(capsys):
+    with pytest.raises(SystemExit):
+        main(["design", "--help"])
+    text = capsys.readouterr().out
+    for flag in ("--budget", "--seed", "--study", "--study-name", "--round", "--sampler", "--scene", "--lab", "--out",
+                 "--report", "--workers", "--scheduler"):  # fmt: skip
+        assert flag in text
+
+
+def test_target_reader_reads_sets_ranges_and_fixed_values(tmp_path):
+    path = _target(tmp_path, "target: {period: {value: 27.4e-6, tolerance: 0.1}, peak: {min: 0.2, max: 1.0}}\n"
+                   "search: {spheres: [6, 8], radius: {set: [0.5e-3, 1.0e-3]}, tip_amplitude: [1e-7, 1e-6], "
+                   "wall: [acrylic, ptfe], cycles: 20}\n")  # fmt: skip
+    t = load_target(path)
+    axes = {a.name: a for a in t.axes}
+    assert axes["spheres"].values == (6, 7, 8) and axes["radius"].values == (0.5e-3, 1.0e-3)
+    assert (axes["tip_amplitude"].low, axes["tip_amplitude"].high) == (1e-7, 1e-6)
+    assert axes["cycles"].fixed == 20 and axes["wall"].values == ("acrylic", "ptfe")
+    assert (t.order, t.period, t.period_tolerance, t.peak_min, t.peak_max) == (None, 27.4e-6, 0.1, 0.2, 1.0)
