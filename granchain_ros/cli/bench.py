@@ -1,4 +1,4 @@
-"""`granchain bench {throughput,pipeline,accuracy,effects,stress,calibrate,sweep}`: ratios measured side by side.
+"""`granchain bench {throughput,pipeline,accuracy,effects,stress,calibrate,sweep,design}`: ratios measured side by side.
 
 Each writes Markdown to the terminal; with `--markdown FILE` it also rewrites its own block of
 FILE (`<!-- begin: granchain bench KIND -->` ... `<!-- end: ... -->`), stamped with the
@@ -55,6 +55,11 @@ def _stress_arguments(q: argparse.ArgumentParser) -> None:
     q.add_argument("--hard", action="store_true", help="include the long cases")
 
 
+def _design_arguments(q: argparse.ArgumentParser) -> None:
+    q.add_argument("--budget", type=positive_int, default=2000, help="candidate scenes (default 2000, the goal's)")
+    q.add_argument("--workers", type=positive_int, help="also time it on a Dask LocalCluster of N workers")
+
+
 @dataclass(frozen=True)
 class Benchmark:
     """One `granchain bench NAME`: its help, its own arguments, and what it runs (`measure(args, emit)`)."""
@@ -88,6 +93,9 @@ BENCHMARKS: tuple[Benchmark, ...] = (
               None, 1, lambda a, emit: _module("calibrate").calibrate_benchmark(repeats=a.repeats, emit=emit)),
     Benchmark("sweep", "scenes per second: the batch kernel against one scene at a time", _scene(), 3,
               lambda a, emit: _module("sweep").sweep_throughput(a.scene, repeats=a.repeats, emit=emit)),
+    Benchmark("design", "a whole granchain design (search, margin, verification) against its 60 s goal",
+              _design_arguments, None,
+              lambda a, emit: _module("design").design_benchmark(budget=a.budget, workers=a.workers, emit=emit)),
 )  # fmt: skip
 
 

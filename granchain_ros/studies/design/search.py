@@ -309,19 +309,33 @@ def design(
     searched, fixed = _distributions(target)
     scene_from_dict(scene_data(base, {**fixed, **{k: _first(v) for k, v in searched.items()}}), folder)  # checked
     directions = ["minimize", "minimize"] if sampler == "nsga2" else ["minimize"]
-    opened = optuna.create_study(storage=url, study_name=name, directions=directions, load_if_exists=True)
+    opened = optuna.create_study(storage=_storage(url), study_name=name, directions=directions, load_if_exists=True)
     for stale in opened.get_trials(deepcopy=False, states=(TrialState.RUNNING, TrialState.WAITING)):
-        opened.tell(stale.number, state=TrialState.FAIL)  # asked by a run that was killed mid-round
+        opened.tell(stale.number, state=TrialState.FAIL)  # asked by another client that stopped mid-round
+
+    # The sampler works on an in-memory copy of the study (Optuna's RDB storage reads every trial back on each
+    # ask: 0.1 s a candidate at a few hundred trials); each finished round is written to the storage in one go.
+    def mirror() -> Any:
+        copy_ = optuna.create_study(directions=directions)
+        copy_.add_trials(opened.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
+        return copy_
+
+    def stored() -> int:
+        return opened._storage.get_n_trials(opened._study_id, state=(TrialState.COMPLETE,))
+
+    memory = mirror()
     evaluated, rounds, interrupted = 0, 0, False
-    timings = {"search": 0.0}
+    timings = {"search": 0.0, "sampler": 0.0, "storage": 0.0}
     client = cluster = None
     try:
         if workers or scheduler:
             client, cluster = open_client(scheduler, workers or 1)
             workers = workers or max(1, len(client.scheduler_info().get("workers", {})))
         while True:
-            done = len(opened.get_trials(deepcopy=False, states=(TrialState.COMPLETE,)))
-            best = max((c.peak for c in _candidates(opened, target) if c.meets), default=None)
+            done = stored()
+            if done != len(memory.trials):  # another client added trials: start again from the storage
+                memory = mirror()
+            best = max((c.peak for c in _candidates(memory, target) if c.meets), default=None)
             if progress:
                 progress(min(done, budget), budget, best)
             if done >= budget:
@@ -330,29 +344,53 @@ def design(
                 interrupted = True
                 break
             number = done // round_size
-            s = optuna.load_study(study_name=name, storage=url, sampler=_sampler(sampler, round_seed(seed, number),
-                                                                                 round_size))  # fmt: skip
-            trials = [s.ask(searched) for _ in range(min(round_size, budget - done))]
+            step = time.perf_counter()
+            memory.sampler = _sampler(sampler, round_seed(seed, number), round_size)
+            trials = [memory.ask(searched) for _ in range(min(round_size, budget - done))]
             params = [{**fixed, **t.params} for t in trials]
-            round_started = time.perf_counter()
+            timings["sampler"] += time.perf_counter() - step
+            step = time.perf_counter()
             metrics = _evaluate([scene_data(base, p) for p in params], client, workers or 1)
-            timings["search"] += time.perf_counter() - round_started
+            timings["search"] += time.perf_counter() - step
+            step = time.perf_counter()
             for t, p, m in zip(trials, params, metrics, strict=True):
                 c = Candidate(t.number, p, m, violations(target, m))
                 t.set_user_attr("metrics", m)
                 t.set_user_attr("scene", p)
-                s.tell(t, _values(c, sampler))
+                memory.tell(t, _values(c, sampler))
+            opened.add_trials([memory.trials[t.number] for t in trials])
+            timings["storage"] += time.perf_counter() - step
             evaluated += len(trials)
             rounds += 1
     finally:
         close_client(client, cluster)
-    candidates = _candidates(opened, target)
+    candidates = _candidates(memory if len(memory.trials) == stored() else mirror(), target)
     result = DesignResult(target, False, None, None, None, None, None, candidates, [], {}, seed, url, name,
                           evaluated, rounds, interrupted, 0.0, timings)  # fmt: skip
     if not interrupted:
         _choose(result, base, folder, finalists, verify)
     result.wall_time = time.perf_counter() - started
     return result
+
+
+def _storage(url: str) -> Any:
+    """The study's storage; SQLite files in WAL mode with normal syncing (a round's trials in a few ms each
+    instead of tens: the default journal syncs the disk on every transaction)."""
+    import optuna
+
+    storage = optuna.storages.RDBStorage(url)
+    if url.startswith("sqlite:"):
+        from sqlalchemy import event
+
+        def pragmas(connection: Any, _record: Any) -> None:
+            cursor = connection.cursor()
+            cursor.execute("PRAGMA journal_mode=WAL")
+            cursor.execute("PRAGMA synchronous=NORMAL")
+            cursor.close()
+
+        event.listen(storage.engine, "connect", pragmas)
+        storage.engine.dispose()
+    return storage
 
 
 def _first(dist: Any) -> Any:
@@ -366,8 +404,10 @@ def _scene(base: dict, folder: Path | None, params: dict, provenance: dict | Non
         data["design"] = provenance
         what = "The closest candidate of" if provenance.get("closest_candidate") else "Designed by"
         data["name"] = f"{data.get('name', 'scene')}-design"
-        data["description"] = (f"{what} granchain design for {provenance['target_summary']} on {base.get('name')} "
-                               "(its design: section holds the target, the margin and the verification).")
+        data["description"] = (
+            f"{what} granchain design for {provenance['target_summary']} on {base.get('name')} "
+            "(its design: section holds the target, the margin and the verification)."
+        )
     return scene_from_dict(data, folder)
 
 
