@@ -50,7 +50,7 @@ def design_benchmark(budget: int = GOAL_BUDGET, workers: int | None = None, seed
     steps = sum(int(round(c.metrics.get("spheres", 0) or 0)) for c in first.candidates) * round(600e-6 / 1e-9)
     emit(f"A design of {budget} candidates (target: f/5, peak >= 0.3 m/s, elastic; 6-12 chrome-steel spheres on "
          f"acrylic, 600 us, tip 0.2-3 um, precompression 6-30 mN; margin +-10% / +-20%), seed {seed}, "
-         f"{os.cpu_count()} cores, kernels compiled beforehand; about {steps:.3g} sphere-steps in the search.")  # fmt: skip
+         f"{os.cpu_count()} cores, kernels compiled first; about {steps:.3g} sphere-steps.")  # fmt: skip
     emit("")
     emit("| where | total [s] | batch kernel + metrics [s] | sampler [s] | SQLite [s] | full contacts [s] "
          "| margin [s] | verification [s] | ns per sphere-step (batch + metrics) | found | goal |")  # fmt: skip
