@@ -153,3 +153,13 @@ def test_target_reader_reads_sets_ranges_and_fixed_values(tmp_path):
     assert (axes["tip_amplitude"].low, axes["tip_amplitude"].high) == (1e-7, 1e-6)
     assert axes["cycles"].fixed == 20 and axes["wall"].values == ("acrylic", "ptfe")
     assert (t.order, t.period, t.period_tolerance, t.peak_min, t.peak_max) == (None, 27.4e-6, 0.1, 0.2, 1.0)
+
+
+def test_the_scene_reader_keeps_a_design_section_and_refuses_one_that_is_not_a_mapping():
+    from granchain_ros.base.errors import SceneError
+    from granchain_ros.physics.scene import scene_from_dict, scene_source
+
+    data = {**scene_source("paper-3"), "design": {"seed": 4}}
+    assert "design:\n  seed: 4" in scene_from_dict(data).to_yaml()
+    with pytest.raises(SceneError, match=r"design = 'f/5': is the provenance granchain design writes: a mapping"):
+        scene_from_dict({**data, "design": "f/5"})
