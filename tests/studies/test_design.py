@@ -163,3 +163,20 @@ def test_the_scene_reader_keeps_a_design_section_and_refuses_one_that_is_not_a_m
     assert "design:\n  seed: 4" in scene_from_dict(data).to_yaml()
     with pytest.raises(SceneError, match=r"design = 'f/5': is the provenance granchain design writes: a mapping"):
         scene_from_dict({**data, "design": "f/5"})
+
+
+def test_the_design_holds_on_an_independent_implementation_of_eqs_2_to_4(known):
+    """tests/independent_rig.py (scipy DOP853 on numpy, the horn as an ODE) re-simulates DESIGN.yaml."""
+    from independent_rig import Rig, integrate
+
+    from granchain_ros.analysis.metrics import run_metrics
+
+    _, result, out = known
+    scene = load_scene(str(out))
+    rig = Rig(spheres=scene.spheres, damping=scene.damping, precompression=scene.precompression,
+              amplitude=scene.drive.amplitude, q_factor=scene.q_factor, frequency=scene.drive.frequency,
+              cycles=scene.drive.cycles, radius=scene.radius)  # fmt: skip
+    t, tip, output = integrate(rig, scene.duration, scene.output_rate)
+    m = run_metrics(scene, scene.output_rate, tip, tip, output)
+    assert m["locking_order"] == 2
+    assert m["peak_output_velocity"] == pytest.approx(result.design.peak, rel=0.05)
