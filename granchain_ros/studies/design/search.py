@@ -484,8 +484,12 @@ def _choose(result: DesignResult, base: dict, folder: Path | None, finalists: in
     result.closest = min(ran, key=lambda c: c.score) if ran else None
     started = time.perf_counter()
     top = []
-    for c in meeting[: 3 * finalists]:  # full runs until `finalists` pass every contact (at most 3x that many)
-        if len(top) >= finalists:
+    # The highest peaks sit at the yield onset, where a margin has no room: the candidates with the most headroom
+    # below the onset are finalists too. Full runs until 2 x `finalists` pass every contact (at most 3x that many).
+    headroom = sorted(meeting, key=lambda c: max(c.metrics.get("contacts", {}).values(), default=0.0))
+    pool = list({c.number: c for c in meeting[:finalists] + headroom[:finalists] + meeting[finalists:]}.values())
+    for c in pool[: 3 * finalists]:
+        if len(top) >= 2 * finalists:
             break
         contacts = _full_check(_scene(base, folder, c.params)) if target.elastic else {}
         if target.elastic and max(contacts.values(), default=0.0) > 1.0:
@@ -525,6 +529,8 @@ def _choose(result: DesignResult, base: dict, folder: Path | None, finalists: in
     result.timings["verification"] = time.perf_counter() - started
     if not result.found:
         result.binding = _binding_after(result, meeting, top, robust)
+        if ranked:  # a finalist that passed every contact, with the largest margin: closer than the screen's best
+            result.closest = ranked[0]
         if result.closest is not None:
             section = {"closest_candidate": True, **provenance(result, result.closest)}
             result.closest_scene = _scene(base, folder, result.closest.params, section)
