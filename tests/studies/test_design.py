@@ -180,3 +180,30 @@ def test_the_design_holds_on_an_independent_implementation_of_eqs_2_to_4(known):
     m = run_metrics(scene, scene.output_rate, tip, tip, output)
     assert m["locking_order"] == 2
     assert m["peak_output_velocity"] == pytest.approx(result.design.peak, rel=0.05)
+
+
+def test_ctrl_c_stops_after_the_round_keeps_the_study_and_exits_130(tmp_path):
+    import signal
+    import subprocess
+    import sys
+
+    import optuna
+
+    path = _target(tmp_path, KNOWN.format(order=2, peak=0.25))
+    db = tmp_path / "cut.db"
+    cmd = [sys.executable, "-m", "granchain_ros.cli", "design", str(path), "--budget", "64", "--round", "8",
+           "--study", f"sqlite:///{db}", "--study-name", "cut", "--out", str(tmp_path / "D.yaml")]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    done_now = 0
+    while done_now < 8:  # a round is in (off a terminal the bar writes a line a quarter)
+        line = proc.stderr.readline()
+        assert line, proc.stderr.read()
+        found = re.match(r"design (\d+)/64 candidates", line)
+        done_now = int(found.group(1)) if found else 0
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "design interrupted after" in err and "run the same command again to resume" in err
+    done = optuna.load_study(study_name="cut", storage=f"sqlite:///{db}").get_trials(deepcopy=False)
+    assert 8 <= len(done) < 64 and len(done) % 8 == 0  # whole rounds only
+    assert not (tmp_path / "D.yaml").exists()
