@@ -39,7 +39,7 @@ def _closest_path(out: str) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..base.outputs import Interrupts
+    from ..base.outputs import Interrupts, write_atomic
     from ..studies.design import design, load_target
     from ..studies.design.report import lab_line, summary_lines
     from ..studies.sweep import check_scheduler, check_workers
@@ -75,11 +75,11 @@ def run(args: argparse.Namespace) -> int:
         for line in summary_lines(result):
             print(line)
         if result.found:
-            Path(args.out).write_text(result.design_yaml())
+            write_atomic(args.out, result.design_yaml())
             print(f"wrote {args.out}")
             print(lab_line(result.scene, lab))
         elif result.closest_scene is not None:
-            Path(closest).write_text(result.closest_scene.to_yaml())
+            write_atomic(closest, result.closest_scene.to_yaml())
             print(f"wrote the closest candidate to {closest} (it does not meet the target)")
         if args.report:
             from ..viz.design_figures import design_figures
