@@ -333,7 +333,7 @@ def design(
             workers = workers or max(1, len(client.scheduler_info().get("workers", {})))
         while True:
             done = stored()
-            if done != len(memory.trials):  # another client added trials: start again from the storage
+            if done != len(memory.get_trials(deepcopy=False)):  # another client added trials: start again from the storage
                 memory = mirror()
             best = max((c.peak for c in _candidates(memory, target) if c.meets), default=None)
             if progress:
@@ -358,13 +358,14 @@ def design(
                 t.set_user_attr("metrics", m)
                 t.set_user_attr("scene", p)
                 memory.tell(t, _values(c, sampler))
-            opened.add_trials([memory.trials[t.number] for t in trials])
+            finished = memory.get_trials(deepcopy=False)  # (Study.trials deep-copies every trial: O(n) a call)
+            opened.add_trials([finished[t.number] for t in trials])
             timings["storage"] += time.perf_counter() - step
             evaluated += len(trials)
             rounds += 1
     finally:
         close_client(client, cluster)
-    candidates = _candidates(memory if len(memory.trials) == stored() else mirror(), target)
+    candidates = _candidates(memory if len(memory.get_trials(deepcopy=False)) == stored() else mirror(), target)
     result = DesignResult(target, False, None, None, None, None, None, candidates, [], {}, seed, url, name,
                           evaluated, rounds, interrupted, 0.0, timings)  # fmt: skip
     if not interrupted:
