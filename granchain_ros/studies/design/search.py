@@ -333,7 +333,9 @@ def design(
             workers = workers or max(1, len(client.scheduler_info().get("workers", {})))
         while True:
             done = stored()
-            if done != len(memory.get_trials(deepcopy=False)):  # another client added trials: start again from the storage
+            if done != len(
+                memory.get_trials(deepcopy=False)
+            ):  # another client added trials: start again from the storage
                 memory = mirror()
             best = max((c.peak for c in _candidates(memory, target) if c.meets), default=None)
             if progress:
