@@ -333,9 +333,7 @@ def design(
             workers = workers or max(1, len(client.scheduler_info().get("workers", {})))
         while True:
             done = stored()
-            if done != len(
-                memory.get_trials(deepcopy=False)
-            ):  # another client added trials: start again from the storage
+            if done != len(memory.get_trials(deepcopy=False)):  # another client added trials: read them in
                 memory = mirror()
             best = max((c.peak for c in _candidates(memory, target) if c.meets), default=None)
             if progress:
