@@ -207,3 +207,36 @@ def test_ctrl_c_stops_after_the_round_keeps_the_study_and_exits_130(tmp_path):
     done = optuna.load_study(study_name="cut", storage=f"sqlite:///{db}").get_trials(deepcopy=False)
     assert 8 <= len(done) < 64 and len(done) % 8 == 0  # whole rounds only
     assert not (tmp_path / "D.yaml").exists()
+
+
+def test_a_design_whose_verification_disagrees_is_not_offered(tmp_path, monkeypatch):
+    text = KNOWN.format(order=2, peak=0.24).replace("amplitude: 0.05, precompression: 0.1", "amplitude: 0.0")
+    path = _target(tmp_path, text)
+
+    def disagrees(target, scene, searched):
+        return search.Verification(
+            "dop853", 1e-9, {"locking_order": 3}, {}, False, ["order: 3 on the verification run"]
+        )
+
+    monkeypatch.setattr(search, "verify_scene", disagrees)
+    result = design(path, budget=8, round_size=8, seed=1, study=f"sqlite:///{tmp_path / 's.db'}")
+    assert not result.found and result.scene is None
+    assert result.binding.startswith("verification: verification disagrees: order: 3 on the verification run")
+    assert all(why.startswith(("verification disagrees", "past the yield")) for _, why in result.finalists)
+
+
+def test_violations_read_the_target():
+    from granchain_ros.studies.design import parse_target, violations
+
+    t = parse_target({"target": {"order": 3, "peak": {"min": 0.4}, "sustained": True},
+                      "search": {"tip_amplitude": [1e-7, 1e-6]}})  # fmt: skip
+    locked = {"locking_order": 3, "spectral_order": 3, "impulse_order": 3, "sustained_order": 3,
+              "peak_output_velocity": 0.5, "contacts": {"horn": 0.5, "wall": 1.2}}  # fmt: skip
+    assert violations(t, locked) == {"order": 0.0, "peak": 0.0, "elastic": pytest.approx(0.2)}
+    transient = {**locked, "sustained_order": None, "peak_output_velocity": 0.3}
+    v = violations(t, transient)
+    assert v["order"] == pytest.approx(1 - 0.5 * 2 / 3) and v["peak"] == pytest.approx(0.25)
+    period = parse_target({"target": {"period": {"value": 40e-6, "tolerance": 0.05}},
+                           "search": {"tip_amplitude": [1e-7, 1e-6]}})  # fmt: skip
+    assert violations(period, {**locked, "impulse_period": 41e-6})["period"] == 0.0
+    assert violations(period, {**locked, "impulse_period": 44e-6})["period"] == pytest.approx(0.05)
