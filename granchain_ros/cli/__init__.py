@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from . import (
     bench,
     calibrate,
+    design,
     export,
     figures,
     graph,
@@ -27,7 +28,7 @@ from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser, apply_dask_
 
 #: The subcommands, in the order `granchain --help` lists them.
 SUBCOMMANDS = (scenes, simulate, run, launch, graph, sweep, report, view, figures, replay, ingest,
-               inspection, recover, export, calibrate, bench)  # fmt: skip
+               inspection, recover, export, calibrate, design, bench)  # fmt: skip
 
 
 def build_parser() -> OneLineParser:

@@ -1,0 +1,242 @@
+"""granchain design (issue 25): a known answer found, an impossible target refused, a resumed study, bad target files,
+DESIGN.yaml under simulate and run. Tiny budgets and 400 us runs: seconds each."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from granchain_ros.cli import main
+from granchain_ros.physics.scene import load_scene
+from granchain_ros.studies.design import design, load_target, search
+from granchain_ros.studies.design.evaluate import evaluate_scenes
+
+SHORT = 400.0e-6
+
+
+def _target(tmp_path, text: str, name: str = "target.yaml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+KNOWN = """\
+scene: paper-6
+duration: 400.0e-6
+target:
+  order: {order}
+  peak: {{min: {peak}}}
+constraints: {{elastic: true, max_tip_amplitude: 3.0e-6}}
+search:
+  spheres: 2
+  tip_amplitude: [0.3e-6, 0.8e-6]
+robustness: {{amplitude: 0.05, precompression: 0.1}}
+"""
+
+
+@pytest.fixture(scope="module")
+def known(tmp_path_factory):
+    """A measured scene (2 spheres at 0.5 um: its order and peak), then a design asking for them."""
+    scene = load_scene("paper-6", {"chain.spheres": 2, "horn.drive.amplitude": 0.5e-6, "duration": SHORT})
+    [measured] = evaluate_scenes([{**scene.raw}])
+    folder = tmp_path_factory.mktemp("known")
+    path = _target(folder, KNOWN.format(order=measured["locking_order"], peak=0.8 * measured["peak_output_velocity"]))
+    result = design(path, budget=16, round_size=8, seed=1, study=f"sqlite:///{folder / 'study.db'}")
+    out = folder / "DESIGN.yaml"
+    if result.found:
+        out.write_text(result.design_yaml())
+    return measured, result, out
+
+
+def test_a_target_with_a_known_answer_is_found(known):
+    measured, result, _ = known
+    assert measured["locking_order"] == 2 and measured["peak_output_velocity"] == pytest.approx(0.3052, rel=0.01)
+    assert result.found, result.binding
+    d = result.design
+    assert d.metrics["locking_order"] == 2
+    assert d.peak >= 0.8 * measured["peak_output_velocity"]
+    assert max(d.metrics["contacts"].values()) < 1.0  # every contact, the interior one included (a full run)
+    assert set(d.metrics["contacts"]) == {"horn", "sphere", "wall"}
+    v = result.verification
+    assert v.agrees and v.method == "dop853" and v.metrics["locking_order"] == 2
+    assert v.metrics["peak_output_velocity"] == pytest.approx(d.peak, rel=0.05)
+    assert result.margin.level == 1.0 and result.margin.meets.all()
+    assert 0.3e-6 <= d.params["horn.drive.amplitude"] <= 0.8e-6
+
+
+def test_design_yaml_runs_under_simulate_and_run(known, capsys):
+    _, result, out = known
+    scene = load_scene(str(out))
+    assert scene.raw["design"]["achieved"]["locking_order"] == 2
+    assert scene.raw["design"]["verification"]["agrees"] is True
+    assert scene.raw["design"]["seed"] == 1
+    assert scene.spheres == 2
+    assert main(["simulate", str(out)]) == 0
+    assert "(f/2)" in capsys.readouterr().out
+    assert main(["run", str(out), "--duration", "40e-6"]) == 0
+
+
+def test_an_impossible_target_exits_1_naming_the_binding_constraint(tmp_path, capsys):
+    # f/2 at 0.5 m/s from 2 spheres needs about 0.8 um, where the contact between the spheres is past its yield onset.
+    path = _target(tmp_path, KNOWN.format(order=2, peak=0.5).replace("[0.3e-6, 0.8e-6]", "[0.6e-6, 1.2e-6]"))
+    out = tmp_path / "DESIGN.yaml"
+    code = main(["design", str(path), "--budget", "8", "--round", "8", "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 1
+    line = [x for x in err.splitlines() if x.startswith("granchain: no design")][0]
+    assert re.search(r"elastic: every f/2 train found .* needs 1\.\d\dx the yield onset at the sphere contact", line)
+    assert not out.exists()
+    closest = load_scene(str(tmp_path / "DESIGN.closest.yaml"))
+    assert closest.raw["design"]["closest_candidate"] is True
+
+
+def test_an_interrupted_design_resumes_without_repeating_a_candidate(tmp_path, monkeypatch):
+    path = _target(tmp_path, KNOWN.format(order=2, peak=0.25).replace("spheres: 2", "spheres: [2, 3]"))
+    common = dict(budget=16, round_size=8, seed=7, verify=False, study_name="resume")
+    whole = design(path, study=f"sqlite:///{tmp_path / 'whole.db'}", **common)
+    assert whole.evaluated == 16 and not whole.interrupted
+    first = design(path, study=f"sqlite:///{tmp_path / 'cut.db'}", keep_going=lambda: False, **common)
+    assert first.interrupted and first.evaluated == 8 and len(first.candidates) == 8
+    ran = []
+    original = search.evaluate_scenes
+    monkeypatch.setattr(search, "evaluate_scenes", lambda datas: ran.extend(datas) or original(datas))
+    resumed = design(path, study=f"sqlite:///{tmp_path / 'cut.db'}", **common)
+    assert resumed.evaluated == 8 and len(resumed.candidates) == 16
+    done_before = [c.params for c in first.candidates]
+    searched = ran[:8]  # the one round run now (the margin grid of the finalists comes after it)
+    assert all(d["horn"]["drive"]["amplitude"] != p["horn.drive.amplitude"] for d in searched for p in done_before)
+    assert [c.params for c in resumed.candidates] == [c.params for c in whole.candidates]
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("target: {order: 0}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.order = 0: must be a whole number from 1 to 12"),
+        ("target: {order: 2}\nsearch: {sphere: [2, 3], tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: search.sphere = [2, 3]: is not a key here; allowed: spheres, "),
+        ("target: {order: 2}\nsearch: {material: unobtainium, tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: search.material = 'unobtainium': must be a material name or a list of them: chrome_steel"),
+        ("target: {order: 2}\nconstraints: {max_tip_amplitude: 1.0e-6}\nsearch: {tip_amplitude: [1e-7, 2e-6]}\n",
+         "target error: search.tip_amplitude = [1e-07, 2e-06]: goes past constraints.max_tip_amplitude = 1e-06 m"),
+        ("target: {order: 2, period: {value: 2.7e-5}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target = {'order': 2, 'period': {'value': 2.7e-05}}: needs exactly one of order"),
+        ("target: {order: 2}\ntarget: {order: 3}\n", "target error: "),
+        ("- just a list\n", "target error: "),
+    ],
+)  # fmt: skip
+def test_bad_target_files_give_one_line_and_exit_2(tmp_path, capsys, text, expected):
+    path = _target(tmp_path, text)
+    assert main(["design", str(path), "--out", str(tmp_path / "D.yaml")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("granchain: " + expected), err
+    assert not (tmp_path / "D.yaml").exists()
+
+
+def test_design_help_lists_every_flag(capsys):
+    with pytest.raises(SystemExit):
+        main(["design", "--help"])
+    text = capsys.readouterr().out
+    for flag in ("--budget", "--seed", "--study", "--study-name", "--round", "--sampler", "--scene", "--lab", "--out",
+                 "--report", "--workers", "--scheduler"):  # fmt: skip
+        assert flag in text
+
+
+def test_target_reader_reads_sets_ranges_and_fixed_values(tmp_path):
+    path = _target(tmp_path, "target: {period: {value: 27.4e-6, tolerance: 0.1}, peak: {min: 0.2, max: 1.0}}\n"
+                   "search: {spheres: [6, 8], radius: {set: [0.5e-3, 1.0e-3]}, tip_amplitude: [1e-7, 1e-6], "
+                   "wall: [acrylic, ptfe], cycles: 20}\n")  # fmt: skip
+    t = load_target(path)
+    axes = {a.name: a for a in t.axes}
+    assert axes["spheres"].values == (6, 7, 8) and axes["radius"].values == (0.5e-3, 1.0e-3)
+    assert (axes["tip_amplitude"].low, axes["tip_amplitude"].high) == (1e-7, 1e-6)
+    assert axes["cycles"].fixed == 20 and axes["wall"].values == ("acrylic", "ptfe")
+    assert (t.order, t.period, t.period_tolerance, t.peak_min, t.peak_max) == (None, 27.4e-6, 0.1, 0.2, 1.0)
+
+
+def test_the_scene_reader_keeps_a_design_section_and_refuses_one_that_is_not_a_mapping():
+    from granchain_ros.base.errors import SceneError
+    from granchain_ros.physics.scene import scene_from_dict, scene_source
+
+    data = {**scene_source("paper-3"), "design": {"seed": 4}}
+    assert "design:\n  seed: 4" in scene_from_dict(data).to_yaml()
+    with pytest.raises(SceneError, match=r"design = 'f/5': is the provenance granchain design writes: a mapping"):
+        scene_from_dict({**data, "design": "f/5"})
+
+
+def test_the_design_holds_on_an_independent_implementation_of_eqs_2_to_4(known):
+    """tests/independent_rig.py (scipy DOP853 on numpy, the horn as an ODE) re-simulates DESIGN.yaml."""
+    from independent_rig import Rig, integrate
+
+    from granchain_ros.analysis.metrics import run_metrics
+
+    _, result, out = known
+    scene = load_scene(str(out))
+    rig = Rig(spheres=scene.spheres, damping=scene.damping, precompression=scene.precompression,
+              amplitude=scene.drive.amplitude, q_factor=scene.q_factor, frequency=scene.drive.frequency,
+              cycles=scene.drive.cycles, radius=scene.radius)  # fmt: skip
+    t, tip, output = integrate(rig, scene.duration, scene.output_rate)
+    m = run_metrics(scene, scene.output_rate, tip, tip, output)
+    assert m["locking_order"] == 2
+    assert m["peak_output_velocity"] == pytest.approx(result.design.peak, rel=0.05)
+
+
+def test_ctrl_c_stops_after_the_round_keeps_the_study_and_exits_130(tmp_path):
+    import signal
+    import subprocess
+    import sys
+
+    import optuna
+
+    path = _target(tmp_path, KNOWN.format(order=2, peak=0.25))
+    db = tmp_path / "cut.db"
+    cmd = [sys.executable, "-m", "granchain_ros.cli", "design", str(path), "--budget", "64", "--round", "8",
+           "--study", f"sqlite:///{db}", "--study-name", "cut", "--out", str(tmp_path / "D.yaml")]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    done_now = 0
+    while done_now < 8:  # a round is in (off a terminal the bar writes a line a quarter)
+        line = proc.stderr.readline()
+        assert line, proc.stderr.read()
+        found = re.match(r"design (\d+)/64 candidates", line)
+        done_now = int(found.group(1)) if found else 0
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "design interrupted after" in err and "run the same command again to resume" in err
+    done = optuna.load_study(study_name="cut", storage=f"sqlite:///{db}").get_trials(deepcopy=False)
+    assert 8 <= len(done) < 64 and len(done) % 8 == 0  # whole rounds only
+    assert not (tmp_path / "D.yaml").exists()
+
+
+def test_a_design_whose_verification_disagrees_is_not_offered(tmp_path, monkeypatch):
+    text = KNOWN.format(order=2, peak=0.24).replace("amplitude: 0.05, precompression: 0.1", "amplitude: 0.0")
+    path = _target(tmp_path, text)
+
+    def disagrees(target, scene, searched):
+        return search.Verification(
+            "dop853", 1e-9, {"locking_order": 3}, {}, False, ["order: 3 on the verification run"]
+        )
+
+    monkeypatch.setattr(search, "verify_scene", disagrees)
+    result = design(path, budget=8, round_size=8, seed=1, study=f"sqlite:///{tmp_path / 's.db'}")
+    assert not result.found and result.scene is None
+    assert result.binding.startswith("verification: verification disagrees: order: 3 on the verification run")
+    assert all(why.startswith(("verification disagrees", "past the yield")) for _, why in result.finalists)
+
+
+def test_violations_read_the_target():
+    from granchain_ros.studies.design import parse_target, violations
+
+    t = parse_target({"target": {"order": 3, "peak": {"min": 0.4}, "sustained": True},
+                      "search": {"tip_amplitude": [1e-7, 1e-6]}})  # fmt: skip
+    locked = {"locking_order": 3, "spectral_order": 3, "impulse_order": 3, "sustained_order": 3,
+              "peak_output_velocity": 0.5, "contacts": {"horn": 0.5, "wall": 1.2}}  # fmt: skip
+    assert violations(t, locked) == {"order": 0.0, "peak": 0.0, "elastic": pytest.approx(0.2)}
+    transient = {**locked, "sustained_order": None, "peak_output_velocity": 0.3}
+    v = violations(t, transient)
+    assert v["order"] == pytest.approx(1 - 0.5 * 2 / 3) and v["peak"] == pytest.approx(0.25)
+    period = parse_target({"target": {"period": {"value": 40e-6, "tolerance": 0.05}},
+                           "search": {"tip_amplitude": [1e-7, 1e-6]}})  # fmt: skip
+    assert violations(period, {**locked, "impulse_period": 41e-6})["period"] == 0.0
+    assert violations(period, {**locked, "impulse_period": 44e-6})["period"] == pytest.approx(0.05)
