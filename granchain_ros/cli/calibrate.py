@@ -46,7 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..studies.sweep import check_scheduler, check_workers
+    from ..studies.cluster import check_scheduler, check_workers
 
     check_workers(args.workers)
     check_scheduler(args.scheduler)
@@ -123,7 +123,7 @@ def _calibrate(args: argparse.Namespace) -> int:
     client = cluster = None
     try:
         if args.workers or args.scheduler:
-            from ..studies.sweep import open_client
+            from ..studies.cluster import open_client
 
             client, cluster = open_client(args.scheduler, args.workers or (os.cpu_count() or 1))
             global_evaluate = _dask_evaluator(client)
@@ -131,7 +131,7 @@ def _calibrate(args: argparse.Namespace) -> int:
                            global_evaluate=global_evaluate)  # fmt: skip
     finally:
         if client is not None:
-            from ..studies.sweep import close_client
+            from ..studies.cluster import close_client
 
             close_client(client, cluster)
     say(None)

@@ -173,7 +173,7 @@ def apply_dask_arguments(args: argparse.Namespace) -> None:
     """--dashboard checked (loopback, a free port; not with --scheduler) and set for the local cluster."""
     if not hasattr(args, "dashboard"):
         return
-    from ..studies.sweep import check_dashboard, use_dashboard
+    from ..studies.cluster import check_dashboard, use_dashboard
 
     if args.dashboard is not None and getattr(args, "scheduler", None):
         raise OptionError("--dashboard", args.dashboard, "goes with the local cluster; a --scheduler serves its own")

@@ -40,9 +40,9 @@ def _closest_path(out: str) -> str:
 
 def run(args: argparse.Namespace) -> int:
     from ..base.outputs import Interrupts, write_atomic
+    from ..studies.cluster import check_scheduler, check_workers
     from ..studies.design import design, load_target
     from ..studies.design.report import lab_line, summary_lines
-    from ..studies.sweep import check_scheduler, check_workers
 
     check_workers(args.workers)
     check_scheduler(args.scheduler)

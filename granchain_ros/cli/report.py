@@ -39,7 +39,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 @contextmanager
 def _checked(args: argparse.Namespace) -> Iterator[None]:
     """Refuse bad --workers, --scheduler or --out before the report starts; hold the folder's lock meanwhile."""
-    from ..studies.sweep import check_scheduler, check_workers
+    from ..studies.cluster import check_scheduler, check_workers
 
     check_workers(args.workers)
     check_scheduler(args.scheduler)

@@ -18,7 +18,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..studies.sweep import check_scheduler, check_workers, load_sweep, run_sweep
+    from ..studies.cluster import check_scheduler, check_workers
+    from ..studies.sweep import load_sweep, run_sweep
 
     check_workers(args.workers)
     check_scheduler(args.scheduler)

@@ -102,7 +102,6 @@ def check_topics(names: list[str] | None, fmt: str) -> list[str]:
 
 def read_session_channels(session: str | Path, names: list[str]) -> SessionExport:
     """The channels `names` of a finished session (see the module text); FileError/SessionError naming it."""
-    import yaml
     from granchain_msgs.msg import ChainState, Spectrum, WaveformBlock
     from rclpy.serialization import deserialize_message
 
@@ -134,6 +133,22 @@ def read_session_channels(session: str | Path, names: list[str]) -> SessionExpor
     start, rate = _seconds(first[0].header.stamp), first[0].sample_rate
     if not rate > 0:
         raise FileError(f"{session}: {first[0].header.frame_id or 'a channel'} has a sample rate of {rate!r} Hz")
+    channels, units, gaps = _placed_channels(session, present, prefix, start, rate)
+    if spectrum is not None:
+        spectrum = {"frequencies": np.asarray(spectrum.frequencies, dtype=np.float64),
+                    "amplitudes": np.asarray(spectrum.amplitudes, dtype=np.float64)}  # fmt: skip
+    if states_list:
+        states = _chain_states(states_list)
+    metadata = _metadata(session, summary, start, rate, missing, wanted)
+    return SessionExport(str(session), float(start), float(rate), channels,
+                         {n: prefix + TOPICS[n] for n in channels}, units, gaps, spectrum, states,
+                         metadata)  # fmt: skip
+
+
+def _placed_channels(session: str | Path, present: dict[str, list], prefix: str, start: float,
+                     rate: float) -> tuple[dict[str, np.ndarray], dict[str, str], list[Gap]]:  # fmt: skip
+    """Each channel's blocks placed on one sample grid from `start` at `rate` (NaN where a block is missing), its
+    unit, and the gaps between blocks."""
     placed: dict[str, list[tuple[int, np.ndarray]]] = {}
     gaps: list[Gap] = []
     length = 0
@@ -159,16 +174,24 @@ def read_session_channels(session: str | Path, names: list[str]) -> SessionExpor
         for offset, samples in rows:
             x[max(0, offset) : offset + len(samples)] = samples[max(0, -offset) :]
         channels[name] = x
-    if spectrum is not None:
-        spectrum = {"frequencies": np.asarray(spectrum.frequencies, dtype=np.float64),
-                    "amplitudes": np.asarray(spectrum.amplitudes, dtype=np.float64)}  # fmt: skip
-    if states_list:
-        states_list.sort(key=lambda m: m.sequence)
-        spheres = states_list[0].spheres
-        velocity = np.concatenate([np.asarray(m.velocity) for m in states_list]).reshape(-1, spheres)
-        displacement = np.concatenate([np.asarray(m.displacement) for m in states_list]).reshape(-1, spheres)
-        s0, srate = _seconds(states_list[0].header.stamp), states_list[0].sample_rate
-        states = {"t": s0 + np.arange(len(velocity)) / srate, "velocity": velocity, "displacement": displacement}
+    return channels, units, gaps
+
+
+def _chain_states(states_list: list) -> dict[str, np.ndarray]:
+    """The chain state messages as arrays: t [s], velocity [m/s] and displacement [m] (T x N)."""
+    states_list.sort(key=lambda m: m.sequence)
+    spheres = states_list[0].spheres
+    velocity = np.concatenate([np.asarray(m.velocity) for m in states_list]).reshape(-1, spheres)
+    displacement = np.concatenate([np.asarray(m.displacement) for m in states_list]).reshape(-1, spheres)
+    s0, srate = _seconds(states_list[0].header.stamp), states_list[0].sample_rate
+    return {"t": s0 + np.arange(len(velocity)) / srate, "velocity": velocity, "displacement": displacement}
+
+
+def _metadata(session: str | Path, summary: object, start: float, rate: float, missing: list[str],
+              wanted: dict[str, str]) -> dict[str, str]:  # fmt: skip
+    """The export's key/value metadata: the session, the scene, its calibration and the instruments, the gaps."""
+    import yaml
+
     scene = yaml.safe_load(summary.scene) if summary.scene else None
     calibration = scene.get("calibration") if isinstance(scene, dict) else None
     instruments = summary.metadata.get("granchain_instruments", {})
@@ -187,9 +210,7 @@ def read_session_channels(session: str | Path, names: list[str]) -> SessionExpor
         # hole between stamps, so only this count shows it.
         "recorded_gaps": json.dumps({t: summary.gaps.get(t, 0) for t in wanted if t in summary.topics}),
     }
-    return SessionExport(str(session), float(start), float(rate), channels,
-                         {n: prefix + TOPICS[n] for n in channels}, units, gaps, spectrum, states,
-                         metadata)  # fmt: skip
+    return metadata
 
 
 def _seconds(stamp: object) -> float:

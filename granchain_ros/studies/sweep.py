@@ -24,24 +24,21 @@ import hashlib
 import json
 import math
 import os
-import signal
-import sys
-import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ..base.errors import FileError, OptionError, SceneError, SweepError, shown
+from ..base.errors import FileError, SceneError, SweepError, shown
 from ..base.limits import ROWS_VARIABLE, check_memory, max_sweep_rows, size
 from ..base.outputs import Interrupts, atomic_path, check_output, hold_output
 from ..base.validation import read_yaml_file
 from ..physics.scene import Scene, scene_from_dict, scene_source, set_dotted
 from ..physics.solver import Solver
+from .cluster import check_scheduler, check_workers, close_client, open_client
 
 #: Columns every row has, besides the swept keys.
 METRICS = (
@@ -347,39 +344,6 @@ class SweepReport:
     wall_time: float
 
 
-#: Local worker processes allowed per core (more only share the cores and take memory: about 150 MB each).
-WORKERS_PER_CORE = 4
-#: Seconds to wait for a named Dask scheduler to answer.
-CONNECT_TIMEOUT = 10
-
-
-def check_workers(workers: int | None) -> None:
-    """Refuse a local worker count below 1 or above `WORKERS_PER_CORE` per core of this machine."""
-    limit = WORKERS_PER_CORE * (os.cpu_count() or 1)
-    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or not 1 <= workers <= limit):
-        raise OptionError("--workers", workers, f"must be a whole number from 1 to {limit} "
-                          f"({WORKERS_PER_CORE} per core of this machine)")  # fmt: skip
-
-
-def check_scheduler(address: str | None) -> None:
-    """Refuse a --scheduler that is not a Dask address (PROTOCOL://HOST:PORT or HOST:PORT), before anything runs."""
-    if address is None:
-        return
-    from urllib.parse import urlsplit
-
-    allowed = "must be a Dask scheduler address tcp://HOST:PORT (e.g. tcp://127.0.0.1:8786)"
-    text = address if "://" in address else f"tcp://{address}"
-    try:
-        parts = urlsplit(text)
-        port = parts.port
-    except ValueError:
-        raise OptionError("--scheduler", address, allowed) from None
-    if parts.scheme not in ("tcp", "tls", "ws", "wss", "ucx") or not parts.hostname or port is None:
-        raise OptionError("--scheduler", address, allowed)
-    if parts.path not in ("", "/") or parts.query or parts.fragment:
-        raise OptionError("--scheduler", address, allowed)
-
-
 def _row_bytes(scene: Scene, solver: Solver | None) -> int:
     """Memory [bytes] one row takes while it runs: the batch kernel keeps 3 channels; simulate the whole state."""
     from ..base.limits import simulation_bytes
@@ -423,8 +387,6 @@ def _run_sweep(
     save_every: float,
     signals: Interrupts,
 ) -> SweepReport:
-    from dask.distributed import as_completed
-
     started = time.perf_counter()
     results: dict[str, dict] = {r["row_id"]: r for r in read_results(out) if r.get("status") == "ok"}
     rows = [{**sweep.fixed, **r} for r in sweep.rows]  # every row's overrides, fixed ones included
@@ -432,30 +394,7 @@ def _run_sweep(
     order = [row_id(r) for r in rows]
     todo = [(rid, r) for rid, r in zip(order, rows, strict=True) if rid not in results]
     skipped = len(rows) - len(todo)
-    # Rows that fail the scene checks are recorded here; the rest go to the workers.
-    runnable, auto, scenes = [], {}, {}
-    for rid, overrides in todo:
-        try:
-            scene = scene_for_row(sweep.base, overrides)
-        except SceneError as exc:
-            results[rid] = _row(rid, overrides, "failed", f"scene error: {exc}")
-            continue
-        runnable.append((rid, overrides))
-        scenes[rid] = scene
-        if scene.default_solver.method == "auto":
-            auto[rid] = scene
-    chunks = [runnable[i : i + sweep.batch] for i in range(0, len(runnable), sweep.batch)]
-    n = workers or max(1, min(os.cpu_count() or 1, len(chunks)))
-    n = min(n, max(1, len(chunks)))
-    if chunks:  # the tasks that run at the same time (one per worker) must fit the memory budget
-        task = max(sum(_row_bytes(scenes[rid], None) for rid, _ in chunk) for chunk in chunks)
-        at_once = 1 if scheduler else n
-        largest = max(len(chunk) for chunk in chunks)
-        check_memory(task * at_once, f"{sweep.path or 'the sweep'}: {at_once} task{'s' * (at_once > 1)} of up to "
-                     f"{largest} rows ({size(task)} each)", "shorten duration, keep fewer samples (a larger "
-                     "output.every), lower batch or --workers", error=SweepError)  # fmt: skip
-    # `auto` is resolved here, once per distinct physics, so the rows record the method actually used.
-    solvers = dict(zip(auto, resolve_auto(list(auto.values())), strict=True))
+    runnable, chunks, n, solvers = _tasks(sweep, todo, results, scheduler, workers)
 
     def save() -> None:
         write_results(out, [results[rid] for rid in order if rid in results])
@@ -473,13 +412,7 @@ def _run_sweep(
                 resolved = {rid: solvers[rid] for rid, _ in chunk if rid in solvers}
                 futures[client.submit(run_rows, sweep.base, chunk, solvers=resolved, pure=False)] = chunk
             last_save = time.perf_counter()
-            for future in as_completed(futures):
-                chunk = futures[future]
-                try:
-                    finished = future.result()
-                except Exception as exc:  # noqa: BLE001 - a lost worker or a bug: record it, go on
-                    finished = [_row(rid, overrides, "failed", f"task failed: {type(exc).__name__}: {exc}")
-                                for rid, overrides in chunk]  # fmt: skip
+            for chunk, finished in _finished(futures):
                 for (rid, _), row in zip(chunk, finished, strict=True):
                     results[rid] = row
                 done += len(chunk)
@@ -505,101 +438,45 @@ def _run_sweep(
     )
 
 
-@contextmanager
-def _workers_ignore_sigint() -> Iterator[None]:
-    """Start worker processes with SIGINT ignored (a disposition that survives their exec): a Ctrl-C to the process
-    group then reaches this process only, which stops the sweep and saves it, instead of killing the workers
-    mid-task with a traceback each. SIGINT is ignored here while they start (a second or two)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-
-
-#: The local cluster's dashboard: None (off) or the port on 127.0.0.1 it serves (0: any free one); `use_dashboard`.
-DASHBOARD: int | None = None
-LOOPBACK_HOSTS = ("127.0.0.1", "localhost")
-
-
-def check_dashboard(text: str | None) -> int | None:
-    """`--dashboard [127.0.0.1:]PORT` as the port (0: a free one); None: not given. Only loopback is served."""
-    if text is None:
-        return None
-    host, sep, port = text.rpartition(":")
-    if sep and host not in LOOPBACK_HOSTS:
-        raise OptionError("--dashboard", text, "serves on this machine only: PORT or 127.0.0.1:PORT (0: a free port)")
-    if not port.isdigit() or not 0 <= int(port) <= 65535:
-        raise OptionError("--dashboard", text, "must be PORT or 127.0.0.1:PORT, a port from 0 to 65535")
-    if int(port):
-        import socket
-
-        with socket.socket() as probe:
-            try:
-                probe.bind(("127.0.0.1", int(port)))
-            except OSError as exc:
-                raise OptionError("--dashboard", text, f"cannot serve there ({exc.strerror}); give another port, "
-                                  "or 0 for a free one") from None  # fmt: skip
-    return int(port)
-
-
-def use_dashboard(port: int | None) -> None:
-    """Serve the local cluster's dashboard on 127.0.0.1:`port` (0: a free port) from now on; None: no dashboard."""
-    global DASHBOARD
-    DASHBOARD = port
-
-
-def open_client(scheduler: str | None, workers: int) -> tuple[Any, Any]:
-    """(client, local cluster or None): the Dask scheduler named, or `workers` local processes on 127.0.0.1.
-
-    A scheduler that does not answer within CONNECT_TIMEOUT is an OptionError. Close both with
-    `close_client`. The local cluster has no dashboard unless `use_dashboard` asked for one: Dask's
-    scheduler then still listens for HTTP, on a free port of 127.0.0.1, and serves no page there
-    (never 8787, so no warning that the port is taken); with a dashboard, its address is printed in
-    one line on stderr.
-    """
-    import dask
-    from dask.distributed import Client, LocalCluster
-
-    if scheduler:
+def _tasks(sweep: Sweep, todo: list[tuple[str, dict]], results: dict[str, dict], scheduler: str | None,
+           workers: int | None) -> tuple[list, list[list], int, dict[str, Solver]]:  # fmt: skip
+    """(rows to run, their chunks (one task each), workers, the solvers `auto` resolves to). Rows that fail the scene
+    checks are recorded in `results` here; the tasks that run at the same time must fit the memory budget."""
+    runnable, auto, scenes = [], {}, {}
+    for rid, overrides in todo:
         try:
-            return Client(scheduler, timeout=f"{CONNECT_TIMEOUT}s"), None
-        except (OSError, ValueError, TimeoutError) as exc:
-            raise OptionError("--scheduler", scheduler, f"no Dask scheduler answered within "
-                              f"{CONNECT_TIMEOUT} s ({type(exc).__name__}: {exc})") from None  # fmt: skip
-    if DASHBOARD is None:
-        served = {"distributed.scheduler.http.routes": []}
-        http = {"dashboard_address": None, "scheduler_kwargs": {"dashboard": False, "dashboard_address": "127.0.0.1:0"}}
-    else:
-        served, http = {}, {"dashboard_address": f"127.0.0.1:{DASHBOARD}"}
-    with _workers_ignore_sigint(), dask.config.set(served):
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                               silence_logs=50, **http)  # fmt: skip
-    client = Client(cluster)
-    if DASHBOARD is not None:
-        print(f"Dask dashboard: {client.dashboard_link}", file=sys.stderr, flush=True)
-    return client, cluster
+            scene = scene_for_row(sweep.base, overrides)
+        except SceneError as exc:
+            results[rid] = _row(rid, overrides, "failed", f"scene error: {exc}")
+            continue
+        runnable.append((rid, overrides))
+        scenes[rid] = scene
+        if scene.default_solver.method == "auto":
+            auto[rid] = scene
+    chunks = [runnable[i : i + sweep.batch] for i in range(0, len(runnable), sweep.batch)]
+    n = workers or max(1, min(os.cpu_count() or 1, len(chunks)))
+    n = min(n, max(1, len(chunks)))
+    if chunks:  # the tasks that run at the same time (one per worker) must fit the memory budget
+        task = max(sum(_row_bytes(scenes[rid], None) for rid, _ in chunk) for chunk in chunks)
+        at_once = 1 if scheduler else n
+        largest = max(len(chunk) for chunk in chunks)
+        check_memory(task * at_once, f"{sweep.path or 'the sweep'}: {at_once} task{'s' * (at_once > 1)} of up to "
+                     f"{largest} rows ({size(task)} each)", "shorten duration, keep fewer samples (a larger "
+                     "output.every), lower batch or --workers", error=SweepError)  # fmt: skip
+    # `auto` is resolved here, once per distinct physics, so the rows record the method actually used.
+    solvers = dict(zip(auto, resolve_auto(list(auto.values())), strict=True))
+    return runnable, chunks, n, solvers
 
 
-def close_client(client: Any, cluster: Any) -> None:
-    """Close the client and the local cluster; workers an interrupt already killed make no noise."""
-    import logging
+def _finished(futures: dict) -> Iterator[tuple[list, list[dict]]]:
+    """(chunk, its rows) as each task finishes; a task that failed (a lost worker, a bug) gives failed rows."""
+    from dask.distributed import as_completed
 
-    quiet = [logging.getLogger(name) for name in ("distributed", "tornado", "asyncio")]
-    levels = [logger.level for logger in quiet]
-    for logger in quiet:
-        logger.setLevel(logging.CRITICAL + 1)
-    try:
-        for closing in (client, cluster):
-            if closing is None:
-                continue
-            try:
-                closing.close()
-            except Exception:  # noqa: BLE001, S110 - a cluster whose workers died while closing: nothing to keep
-                pass
-    finally:
-        for logger, level in zip(quiet, levels, strict=True):
-            logger.setLevel(level)
+    for future in as_completed(futures):
+        chunk = futures[future]
+        try:
+            finished = future.result()
+        except Exception as exc:  # noqa: BLE001 - a lost worker or a bug: record it, go on
+            finished = [_row(rid, overrides, "failed", f"task failed: {type(exc).__name__}: {exc}")
+                        for rid, overrides in chunk]  # fmt: skip
+        yield chunk, finished

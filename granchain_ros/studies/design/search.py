@@ -292,7 +292,7 @@ def design(
     import optuna
     from optuna.trial import TrialState
 
-    from ..sweep import check_scheduler, check_workers, close_client, open_client
+    from ..cluster import check_scheduler, check_workers, close_client, open_client
 
     started = time.perf_counter()
     if not isinstance(target, Target):
@@ -309,9 +309,7 @@ def design(
     searched, fixed = _distributions(target)
     scene_from_dict(scene_data(base, {**fixed, **{k: _first(v) for k, v in searched.items()}}), folder)  # checked
     directions = ["minimize", "minimize"] if sampler == "nsga2" else ["minimize"]
-    opened = optuna.create_study(storage=_storage(url), study_name=name, directions=directions, load_if_exists=True)
-    for stale in opened.get_trials(deepcopy=False, states=(TrialState.RUNNING, TrialState.WAITING)):
-        opened.tell(stale.number, state=TrialState.FAIL)  # asked by another client that stopped mid-round
+    opened = _open_study(url, name, directions)
 
     # The sampler works on an in-memory copy of the study (Optuna's RDB storage reads every trial back on each
     # ask: 0.1 s a candidate at a few hundred trials); each finished round is written to the storage in one go.
@@ -343,25 +341,9 @@ def design(
             if keep_going is not None and rounds and not keep_going():
                 interrupted = True
                 break
-            number = done // round_size
-            step = time.perf_counter()
-            memory.sampler = _sampler(sampler, round_seed(seed, number), round_size)
-            trials = [memory.ask(searched) for _ in range(min(round_size, budget - done))]
-            params = [{**fixed, **t.params} for t in trials]
-            timings["sampler"] += time.perf_counter() - step
-            step = time.perf_counter()
-            metrics = _evaluate([scene_data(base, p) for p in params], client, workers or 1)
-            timings["search"] += time.perf_counter() - step
-            step = time.perf_counter()
-            for t, p, m in zip(trials, params, metrics, strict=True):
-                c = Candidate(t.number, p, m, violations(target, m))
-                t.set_user_attr("metrics", m)
-                t.set_user_attr("scene", p)
-                memory.tell(t, _values(c, sampler))
-            finished = memory.get_trials(deepcopy=False)  # (Study.trials deep-copies every trial: O(n) a call)
-            opened.add_trials([finished[t.number] for t in trials])
-            timings["storage"] += time.perf_counter() - step
-            evaluated += len(trials)
+            memory.sampler = _sampler(sampler, round_seed(seed, done // round_size), round_size)
+            evaluated += _round(memory, opened, target, searched, fixed, base, sampler,
+                                min(round_size, budget - done), client, workers or 1, timings)  # fmt: skip
             rounds += 1
     finally:
         close_client(client, cluster)
@@ -372,6 +354,40 @@ def design(
         _choose(result, base, folder, finalists, verify)
     result.wall_time = time.perf_counter() - started
     return result
+
+
+def _open_study(url: str, name: str, directions: list[str]) -> Any:
+    """The Optuna study `name` at `url`, made or resumed; trials another client asked but never told are failed."""
+    import optuna
+    from optuna.trial import TrialState
+
+    opened = optuna.create_study(storage=_storage(url), study_name=name, directions=directions, load_if_exists=True)
+    for stale in opened.get_trials(deepcopy=False, states=(TrialState.RUNNING, TrialState.WAITING)):
+        opened.tell(stale.number, state=TrialState.FAIL)  # asked by another client that stopped mid-round
+    return opened
+
+
+def _round(memory: Any, opened: Any, target: Target, searched: dict, fixed: dict, base: dict, sampler: str,
+           count: int, client: Any, workers: int, timings: dict[str, float]) -> int:  # fmt: skip
+    """One round: `count` candidates asked of the in-memory study, evaluated in one batch, told, and written to the
+    storage in one go; returns how many were evaluated."""
+    step = time.perf_counter()
+    trials = [memory.ask(searched) for _ in range(count)]
+    params = [{**fixed, **t.params} for t in trials]
+    timings["sampler"] += time.perf_counter() - step
+    step = time.perf_counter()
+    metrics = _evaluate([scene_data(base, p) for p in params], client, workers)
+    timings["search"] += time.perf_counter() - step
+    step = time.perf_counter()
+    for t, p, m in zip(trials, params, metrics, strict=True):
+        c = Candidate(t.number, p, m, violations(target, m))
+        t.set_user_attr("metrics", m)
+        t.set_user_attr("scene", p)
+        memory.tell(t, _values(c, sampler))
+    finished = memory.get_trials(deepcopy=False)  # (Study.trials deep-copies every trial: O(n) a call)
+    opened.add_trials([finished[t.number] for t in trials])
+    timings["storage"] += time.perf_counter() - step
+    return len(trials)
 
 
 def _storage(url: str) -> Any:
