@@ -337,10 +337,16 @@ def drive_at(t, schedule):  # noqa: ANN001, ANN201
     return x, v
 
 
+#: Times `schedule_motion` hands to `drive_times` at a time: a chunk nearly always lies in one phase of a burst,
+#: whose branch-free loop then vectorises (one `drive_at` per time took 50 ns: the horn node's stream, 1 GHz).
+MOTION_CHUNK = 512
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _motion(schedule, t, x, v):  # noqa: ANN001, ANN202
-    for i in range(t.shape[0]):
-        x[i], v[i] = drive_at(t[i], schedule)
+    for lo in range(0, t.shape[0], MOTION_CHUNK):
+        hi = min(lo + MOTION_CHUNK, t.shape[0])
+        drive_times(schedule, t[lo:hi], x[lo:hi], v[lo:hi])
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
