@@ -114,13 +114,16 @@ def test_hz_measures_the_arrival_rate(graph, capsys):
 
 
 def test_params_shows_values_types_ranges_and_descriptions(graph, capsys):
-    code, out, _ = run(capsys, "params", "ranged")
-    assert code == 0
+    # --wait 30: up to 30 s for the node's parameter services to be discovered (the command answers as soon as
+    # they are; the default 3 s was too short once on a fresh clone's CI run, for the second node asked).
+    code, out, err = run(capsys, "params", "ranged", "--wait", "30")
+    assert code == 0, err
     lines = {line.split()[0]: line for line in out.splitlines()[1:]}
     assert "= 0.0002  (double; range [0, 0.001])  air gap [m]" in lines["gap"]
     assert "= 6  (integer; range [1, 100] step 1)" in lines["spheres"]
     assert "= 'chrome_steel'  (string; read-only)" in lines["material"]
-    code, out, _ = run(capsys, "params", "/function_generator")
+    code, out, err = run(capsys, "params", "/function_generator", "--wait", "30")
+    assert code == 0, err
     lines = {line.split()[0]: line for line in out.splitlines()[1:]}
     # The node's own declaration table gives the descriptors their ranges, read-only flags and units.
     assert "= 1e-06  (double; range [0, 0.001]; [0, 0.001] m)  tip displacement amplitude" in lines["amplitude"]
