@@ -64,14 +64,6 @@ class BatchOutput:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _start(effects, n, u, v, a, force, hu, hv, chain, known):  # noqa: ANN001, ANN202
-    """The accelerations at the first step, from the forces (unless the state brought its own: `known`)."""
-    contact_forces(effects, u, v, a, hu, hv, chain, 0.0, force, True)
-    if not known:
-        accelerations(effects, force, v, chain, a)
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
 def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, steps, every, schedules, sampled, rates, u0, v0,  # noqa: ANN001, ANN202
                a0, known, plastic, holder, out_horn, out_first, out_last):  # noqa: ANN001  # fmt: skip
     """Scene s alone: from its state at step first[s] to step steps[s]; the state arrays move in place."""
@@ -87,7 +79,9 @@ def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, steps, every, 
     else:
         hu, hv = drive_at(t0, schedule)
     chain = KernelChain(ks, d0s, lam_s, inv_m_s, plastic_s, holder_s)
-    _start(effects, n, u, v, a, force, hu, hv, chain, known[s])
+    contact_forces(effects, u, v, a, hu, hv, chain, 0.0, force, True)  # the forces at the first step
+    if not known[s]:  # a state that brings its accelerations keeps them
+        accelerations(effects, force, v, chain, a)
     out_horn[s, 0], out_first[s, 0], out_last[s, 0] = hv, v[0], v[n - 1]
     written = 1
     until_record = every[s]

@@ -30,7 +30,7 @@ simulate(scene, solver)
 print(time.perf_counter() - start)
 """
 #: The methods timed (scipy's run on the compiled right-hand side, which compiles once for all of them).
-METHODS: tuple[str, ...] = ("verlet", "rk4", "dopri5", "dop853", "scipy_dop853")
+TIMED_METHODS: tuple[str, ...] = ("verlet", "rk4", "dopri5", "dop853", "scipy_dop853")
 #: The further effect set each method compiles after the scene's own: plasticity and the holder on top.
 FURTHER = {"effects": ["contact_damping", "precompression", "horn_resonance", "plasticity", "holder_friction"],
            "holder.drag": 0.01}  # fmt: skip
@@ -56,7 +56,7 @@ def _end_to_end(scene: str, cache: str) -> float:
     return time.perf_counter() - start
 
 
-def compile_times(scene: str = "paper-6", duration: float = 20e-6, methods: Sequence[str] = METHODS,
+def compile_times(scene: str = "paper-6", duration: float = 20e-6, methods: Sequence[str] = TIMED_METHODS,
                   emit: Callable[[str], None] = print) -> list[dict]:  # fmt: skip
     """First call (fresh cache), cached call and a further effect set, per method, with no-effect rows beside."""
     base = {"duration": duration}
