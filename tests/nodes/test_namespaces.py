@@ -216,10 +216,13 @@ def test_two_discoverable_one_process_runs_in_two_namespaces(tmp_path, domain):
         assert "/diagnostics" in summary.topics  # global, as in ROS
         # Discoverable: a process of its own (this test) saw the run's output under its namespace. Joining a
         # running graph, it takes what is published from then on (and the 16 blocks the stream keeps for late
-        # readers): contiguous, no gap.
-        blocks = taken[f"{ns}/vibrometer/output/velocity"]
+        # readers): its first blocks contiguous, no gap. Only the first five are held to that: the listener waits
+        # for both rigs, and while it waits for the later one the other may publish hundreds of blocks; on a
+        # loaded machine (CI, two runs on two cores) a reader that falls more than 16 behind loses the oldest, as
+        # the stream's QoS documents (docs/ros.md), so a gap later in a long take is the contract, not a fault.
+        blocks = taken[f"{ns}/vibrometer/output/velocity"][:5]
         first = blocks[0].sequence
-        assert len(blocks) >= 5 and [m.sequence for m in blocks] == list(range(first, first + len(blocks)))
+        assert len(blocks) == 5 and [m.sequence for m in blocks] == list(range(first, first + 5))
 
 
 # -- sessions and namespaces ----------------------------------------------------------------------------
