@@ -51,7 +51,7 @@ $(FOXGLOVE_CLIENT)/node_modules/.package-lock.json: $(FOXGLOVE_CLIENT)/package-l
 	cd $(FOXGLOVE_CLIENT) && npm ci --no-audit --no-fund --silent
 
 test: setup lint $(FOXGLOVE_CLIENT)/node_modules/.package-lock.json
-	$(BIN)/python -m pytest -q --durations=15
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile --durations=15
 
 test-hard: setup
 	$(BIN)/python -m pytest -q -m hard -s

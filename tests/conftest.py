@@ -4,6 +4,12 @@ import os
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
+# Under pytest-xdist (`make test` runs two workers) each worker's graphs get a DDS domain of their own, so the
+# nodes two tests start at the same moment never discover each other. The modules with a domain fixture of their
+# own (151-210 and 1-101, from the pid) keep theirs; the workers' defaults lie above those, at 211 and up.
+if os.environ.get("PYTEST_XDIST_WORKER", "").startswith("gw"):
+    os.environ["ROS_DOMAIN_ID"] = str(211 + int(os.environ["PYTEST_XDIST_WORKER"][2:]) % 4)
+
 import sys  # noqa: E402
 from pathlib import Path  # noqa: E402
 

@@ -18,7 +18,7 @@ from granchain_ros.cli import main
 @pytest.fixture
 def domain(monkeypatch: pytest.MonkeyPatch) -> str:
     """A DDS domain of this test run's own (other test runs on this machine use theirs)."""
-    value = str(101 - os.getpid() % 100)
+    value = str(51 + os.getpid() % 50)  # 51-100: apart from test_launch.py's, which may run beside it (xdist)
     monkeypatch.setenv("ROS_DOMAIN_ID", value)
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     return value

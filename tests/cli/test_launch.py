@@ -34,7 +34,7 @@ RIG_NODES = ["function_generator", "horn", "chain", "vibrometer", "spectrum"]
 @pytest.fixture
 def domain(monkeypatch: pytest.MonkeyPatch) -> str:
     """A DDS domain of this test run's own, so graphs of other test runs on this machine never mix with it."""
-    value = str(1 + os.getpid() % 100)
+    value = str(1 + os.getpid() % 50)  # 1-50: apart from test_graph_introspection.py's (xdist)
     monkeypatch.setenv("ROS_DOMAIN_ID", value)
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     return value
