@@ -95,3 +95,46 @@ def write_session(path: Path, rig: Rig, duration: float = 300e-6, rate: float = 
         for row in zip(t, tip, out, strict=True):
             f.write(f"{row[0]:.10e},{row[1]:.10e},{row[2]:.10e}\n")
     return path
+
+
+def write_changed_session(path: Path, rig: Rig, changed: Rig, at: float, duration: float = 300e-6,
+                          rate: float = 10.0e6, noise: float = 1e-3, seed: int = 0) -> Path:  # fmt: skip
+    """A CSV export like `write_session` of a rig whose damping and precompression become `changed`'s at time `at`
+    [s] (a mid-record change; the static approaches follow the new precompression at once). Written out again here,
+    self-contained: DOP853 on Eqs. 2-4, the horn as an ODE, `noise` m/s rms on both channels."""
+    mass, k, _ = constants(rig)
+    n = rig.spheres
+    w = 2 * math.pi * rig.frequency
+    burst = rig.cycles / rig.frequency
+    gain = rig.amplitude / rig.q_factor
+    before = (rig.damping, (rig.precompression / k) ** (2.0 / 3.0))
+    after = (changed.damping, (changed.precompression / k) ** (2.0 / 3.0))
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        lam, d0 = before if t < at else after
+        xh, vh, u, v = y[0], y[1], y[2 : 2 + n], y[2 + n :]
+        drive = w * w * gain * math.sin(w * t) if t < burst else 0.0
+        delta = d0 + np.concatenate(([xh], u)) - np.concatenate((u, [0.0]))
+        rel = np.concatenate(([vh], v)) - np.concatenate((v, [0.0]))
+        f = np.where(delta > 0, k * np.maximum(delta, 0.0) ** 1.5 + lam * rel, 0.0)
+        return np.concatenate(([vh, drive - (w / rig.q_factor) * vh - w * w * xh], v, (f[:-1] - f[1:]) / mass))
+
+    t = np.arange(int(round(duration * rate)) + 1) / rate
+    atol = np.concatenate(([1e-15, 1e-9], np.full(n, 1e-15), np.full(n, 1e-9)))
+    y0 = np.zeros(2 + 2 * n)
+    parts = []
+    for lo, hi in ((0.0, at), (at, t[-1])):  # integrated across the change in two pieces (the step does not smear it)
+        inside = t[(t >= lo) & ((t < hi) if hi < t[-1] else (t <= hi))]
+        sol = solve_ivp(rhs, (lo, hi), y0, method="DOP853", t_eval=inside, rtol=1e-10, atol=atol, dense_output=True)
+        assert sol.success, sol.message
+        parts.append(sol.y)
+        y0 = sol.sol(hi)
+    y = np.concatenate(parts, axis=1)
+    rng = np.random.default_rng(seed)
+    tip = y[1] + noise * rng.standard_normal(len(t))
+    out = y[1 + n + n] + noise * rng.standard_normal(len(t))
+    with open(path, "w") as f:
+        f.write("time [s],input [m/s],output [m/s]\n")
+        for row in zip(t, tip, out, strict=True):
+            f.write(f"{row[0]:.10e},{row[1]:.10e},{row[2]:.10e}\n")
+    return path

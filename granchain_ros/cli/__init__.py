@@ -22,13 +22,14 @@ from . import (
     scenes,
     simulate,
     sweep,
+    twin,
     view,
 )
 from .common import EXIT_BAD_INPUT, EXIT_INTERRUPTED, OneLineParser, apply_dask_arguments
 
 #: The subcommands, in the order `granchain --help` lists them.
 SUBCOMMANDS = (scenes, simulate, run, launch, graph, sweep, report, view, figures, replay, ingest,
-               inspection, recover, export, calibrate, design, bench)  # fmt: skip
+               inspection, recover, export, calibrate, twin, design, bench)  # fmt: skip
 
 
 def build_parser() -> OneLineParser:

@@ -56,6 +56,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--twin", nargs="?", const="", default=None, metavar="CALIBRATED.yaml",
                    help="add the live twin: a chain (this scene, or a calibrated one) driven by the measured input "
                    "channel, publishing twin/output/velocity and twin/residual")  # fmt: skip
+    p.add_argument("--assimilate", action="store_true", help="with --twin: an ensemble Kalman filter keeps the twin "
+                   "on the measured output; it also publishes twin/innovation and twin/spread, and its diagnostics "
+                   "go WARN when the rig changes (docs/twin.md, Assimilation)")  # fmt: skip
     p.add_argument("--rerun", metavar="FILE.rrd", help="log waveforms, spectra and the chain for the Rerun viewer")
     p.add_argument("--rerun-spawn", action="store_true", help="open a local Rerun viewer (when installed)")
     p.add_argument("--rerun-connect", metavar="URL", help="stream to a running Rerun viewer")
@@ -126,6 +129,7 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
             compression=args.compression,
             twin=twin,
             foxglove=foxglove,
+            twin_parameters={"assimilate": True} if args.assimilate else None,
         )
     signals.saving()  # from here on a signal is counted, not acted on: what the graph produced is written first
     _summary(args, scene, result, twin)
@@ -212,14 +216,35 @@ def _summary(args: argparse.Namespace, scene: object, result: object, twin: obje
         print(f"  recorded                         {counts} messages on {len(recorded.topics)} topics to "
               f"{args.record}, gaps {sum(recorded.gaps.values())}")  # fmt: skip
     if twin is not None:
-        residual, output = result.twin_residual_rms, result.twin_output_rms
-        if result.twin_samples and output:
-            print(f"  twin residual rms                {residual:.4g} m/s = {residual / output:.3g} x the output rms "
-                  f"{output:.4g} m/s ({result.twin_samples} samples; twin {twin.name})")  # fmt: skip
-        else:
-            print(f"  twin residual                    none compared (twin {twin.name})")
+        _twin_summary(args, twin, result)
     for name, message in result.errors.items():
         print(f"  error from {name}: {message}")
+
+
+def _twin_summary(args: argparse.Namespace, twin: object, result: object) -> None:
+    """The twin's lines: its residual rms against the output's; over the whole record, the calibration's fitted
+    window and per 50 us segment against the output's noise floor; the change flag (assimilating)."""
+    residual, output = result.twin_residual_rms, result.twin_output_rms
+    if not (result.twin_samples and output):
+        print(f"  twin residual                    none compared (twin {twin.name})")
+        return
+    kind = "forecast residual" if args.assimilate else "residual"
+    print(f"  twin {kind} rms{' ' * (27 - len(kind))}{residual:.4g} m/s = {residual / output:.3g} x the output rms "
+          f"{output:.4g} m/s ({result.twin_samples} samples; twin {twin.name}"
+          f"{', assimilating' if args.assimilate else ''})")  # fmt: skip
+    if result.twin_residual is not None and len(result.twin_residual) and result.twin_rate:
+        from ..analysis.assimilation import residual_summary
+        from ..analysis.calibration.data import noise_floor
+
+        window = (twin.raw.get("calibration") or {}).get("window")  # the calibration's fitted window
+        floor = noise_floor(result.output, result.twin_rate)  # this record's
+        summary = residual_summary(result.twin_residual, result.twin_rate, floor, window)
+        for line in summary.lines(f"twin {kind}"):
+            print("  " + line.strip())
+    if args.assimilate:
+        change = result.twin_change_at
+        print("  twin change flag                 " + (f"raised at {change * 1e6:.1f} us (diagnostics WARN: the rig "
+              "no longer behaves as the twin's scene)" if change is not None else "not raised"))  # fmt: skip
 
 
 def _recorded_topics(args: argparse.Namespace) -> list[str]:
@@ -237,6 +262,8 @@ def _twin_scene(args: argparse.Namespace, scene: object, lab: object) -> object:
     """The twin's scene for --twin [CALIBRATED.yaml] (None without --twin); refused with one line when the input
     channel it needs cannot come: a lab file whose digitizer does not record it."""
     if args.twin is None:
+        if args.assimilate:
+            raise OptionError("--assimilate", True, "goes with --twin [CALIBRATED.yaml] (it is how the twin runs)")
         return None
     from ..physics import load_scene
 

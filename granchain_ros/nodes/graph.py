@@ -130,6 +130,9 @@ class RunResult:
     twin_residual_rms: float | None = None  # m/s, rms of measured - twin output (with a twin)
     twin_output_rms: float | None = None  # m/s, rms of the measured output over the same samples
     twin_samples: int = 0  # residual samples compared
+    twin_residual: np.ndarray | None = None  # m/s, the twin's residual from its t = 0 (assimilating: on the forecast)
+    twin_rate: float = 0.0  # Hz, its rate (the measured output's)
+    twin_change_at: float | None = None  # s from the twin's t = 0, where its change flag rose (assimilating)
 
     def save_npz(self, path: str) -> None:
         """Write t, input, output [SI units] and the scene YAML, atomically (exactly `path`, see `outputs`)."""
@@ -167,6 +170,7 @@ def run_graph(
     compression: str = "none",
     twin: Scene | None = None,
     foxglove: dict | None = None,
+    twin_parameters: dict | None = None,
 ) -> RunResult:
     """Start the node graph for `scene`, run it until the scene's duration is simulated, return the channels.
 
@@ -190,8 +194,9 @@ def run_graph(
     stops the run and is in `errors`; the recording keeps what arrived before it. A gap in a
     channel is in `gaps` and `errors`, its samples NaN (`missing_samples`). `rerun`
     (visualiser parameters: rrd, spawn, connect, exaggeration) adds the visualiser node. `twin` (a
-    verlet scene) adds the twin node (nodes/twin.py), driven by the input channel; its residual rms
-    is in the result. `foxglove` ({"host", "port", "wait", "announce"}) adds the Foxglove bridge
+    verlet scene) adds the twin node (nodes/twin.py), driven by the input channel, with its other
+    `twin_parameters` (assimilate, members, ...); its residual is in the result, its scene in the
+    recording. `foxglove` ({"host", "port", "wait", "announce"}) adds the Foxglove bridge
     (nodes/foxglove.py) on the graph's topics; with "wait" the burst is fired once a client subscribed.
     """
     run = _Run(scene, private=not discoverable)  # private: none of the interfaces only other processes use
@@ -204,7 +209,7 @@ def run_graph(
                 visualiser_node(rerun) if rerun else None,
                 foxglove,
             )
-            if run.start_rig(source_rig(scene, source, sensitivity, instruments), twin):
+            if run.start_rig(source_rig(scene, source, sensitivity, instruments), twin, twin_parameters):
                 run.spin(progress)
             run.drain(instruments)
         except KeyboardInterrupt:
@@ -258,7 +263,7 @@ class _Run:
             self.foxglove = FoxgloveBridge(self.collector, dict(GRAPH_TOPICS), host=foxglove["host"],
                                            port=foxglove["port"], announce=foxglove.get("announce"))  # fmt: skip
 
-    def start_rig(self, rig: SourceRig, twin: Scene | None) -> bool:
+    def start_rig(self, rig: SourceRig, twin: Scene | None, twin_parameters: dict | None = None) -> bool:
         """Make the source's nodes, the spectrum and the twin; take the managed nodes through configure and
         activate; fire the drive. False when a transition failed (it is in `errors`)."""
         scene = self.scene
@@ -267,7 +272,11 @@ class _Run:
         self.expected = rig.expected(self.nodes)
         self.add(spectrum_node(scene, self.expected))
         if twin is not None:
-            self.add(twin_node(twin))
+            self.add(twin_node(twin, twin_parameters))
+            if "recorder" in self.nodes:  # the recording holds the twin's scene and its provenance
+                from .twin import twin_metadata
+
+                self.nodes["recorder"].add_metadata("granchain_twin", twin_metadata(twin, twin_parameters))
         started_ok = _drive(self.managed, ("configure", "activate"), self.collector.errors)
         generator = self.nodes.get("function_generator")
         if started_ok and self.foxglove_wait:
@@ -381,6 +390,9 @@ class _Run:
             twin_residual_rms=twin.residual_rms if twin is not None else None,
             twin_output_rms=twin.output_rms if twin is not None else None,
             twin_samples=twin.residual_count if twin is not None else 0,
+            twin_residual=twin.residual if twin is not None else None,
+            twin_rate=twin.measured_rate if twin is not None else 0.0,
+            twin_change_at=twin.flagged_at if twin is not None else None,
         )
 
 
@@ -418,12 +430,11 @@ def _twin_caught_up(twin: TwinNode, collector: Collector, executor: object, time
 def _readers_took_twin(readers: list, twin: TwinNode, executor: object) -> None:
     """Let the recorder and the visualiser (`readers`: each has `count(topic)`) take the twin's last blocks
     (bounded)."""
-    from .twin import RESIDUAL_TOPIC, TWIN_OUTPUT_TOPIC
+    from .twin import TWIN_PUBLISHED
 
     deadline = time.perf_counter() + 2.0
     while time.perf_counter() < deadline and any(
-        r.count(TWIN_OUTPUT_TOPIC) < twin.published["output"] or r.count(RESIDUAL_TOPIC) < twin.published["residual"]
-        for r in readers
+        r.count(topic) < twin.published[key] for r in readers for key, topic in TWIN_PUBLISHED.items()
     ):
         executor.spin_once(timeout_sec=0.02)
 

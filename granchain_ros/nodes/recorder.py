@@ -48,14 +48,29 @@ from .function_generator import BURST_TOPIC
 from .horn import DRIVE_TOPIC, TIP_TOPIC
 from .parameters import Changes, NodeParameters, Others, param
 from .spectrum import SPECTRUM_TOPIC
-from .twin import RESIDUAL_TOPIC, TWIN_OUTPUT_TOPIC
+from .twin import INNOVATION_TOPIC, RESIDUAL_TOPIC, SPREAD_TOPIC, TWIN_OUTPUT_TOPIC
 from .vibrometer import channel_topic
+
+
+def simulated_span(topic: str, msg: object, publish_time: int) -> tuple[int, int] | None:
+    """The simulated time [ns] a message covers: a block of samples from its stamp to its last sample, another
+    message its stamp; None for /diagnostics (stamped by the nodes' wall clocks)."""
+    if topic.rstrip("/").endswith("diagnostics"):
+        return None
+    rate, samples = getattr(msg, "sample_rate", 0.0), getattr(msg, "samples", None)
+    count = samples if isinstance(samples, int) else len(samples) if samples is not None else 0
+    if isinstance(rate, float) and rate > 0 and count > 1:  # a block (its samples) or a state/spectrum (their count)
+        return publish_time, publish_time + round((count - 1) / rate * 1e9)
+    return publish_time, publish_time
+
 
 #: The live twin's topics (granchain run --twin), relative to the rig's namespace: recorded by default (a topic is
 #: written once it has a message, so a run without the twin has none of them).
 TWIN_TOPICS: dict[str, str] = {
     TWIN_OUTPUT_TOPIC: "granchain_msgs/msg/WaveformBlock",
     RESIDUAL_TOPIC: "granchain_msgs/msg/WaveformBlock",
+    INNOVATION_TOPIC: "granchain_msgs/msg/WaveformBlock",  # the assimilating twin's (--assimilate)
+    SPREAD_TOPIC: "granchain_msgs/msg/WaveformBlock",
 }
 
 #: The rig's topics (relative to its namespace; /clock and /diagnostics as the nodes name them) and their types.
@@ -220,7 +235,8 @@ class RecorderNode(GranchainNode):
             stamp = stamp.stamp if stamp is not None else getattr(msg, "clock", None)
             publish_time = stamp.sec * 1_000_000_000 + stamp.nanosec if stamp is not None else log_time
             sequence = getattr(msg, "sequence", None)
-            self.writer.write(topic, data, log_time, publish_time, sequence if isinstance(sequence, int) else None)
+            self.writer.write(topic, data, log_time, publish_time, sequence if isinstance(sequence, int) else None,
+                              simulated_span(topic, msg, publish_time))  # fmt: skip
 
         return receive
 

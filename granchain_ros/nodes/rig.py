@@ -235,6 +235,8 @@ def visualiser_node(rerun: Mapping[str, Any]) -> RigNode:
     return RigNode("visualiser", VisualiserNode, [Parameter(k, value=v) for k, v in rerun.items()])
 
 
-def twin_node(twin: Scene) -> RigNode:
-    """The live twin of `twin` (a verlet scene), driven by the input channel."""
-    return RigNode("twin", TwinNode, [Parameter("scene_yaml", value=twin.to_yaml())])
+def twin_node(twin: Scene, parameters: Mapping[str, Any] | None = None) -> RigNode:
+    """The live twin of `twin` (a verlet scene), driven by the input channel; `parameters`: its others (assimilate,
+    members, block, seed, output_noise, input_noise: nodes/twin.py)."""
+    others = [Parameter(k, value=v) for k, v in (parameters or {}).items()]
+    return RigNode("twin", TwinNode, [Parameter("scene_yaml", value=twin.to_yaml()), *others])

@@ -9,6 +9,14 @@ on `twin/residual` (at the measured output channel's rate, once both are there).
 relative to the rig's namespace. The twin's t = 0 is the first input sample (the tip at rest
 there); it steps while the samples so far determine the tip (two samples ahead), up to its
 scene's duration.
+
+With `assimilate` (granchain run --twin C.yaml --assimilate) the twin is an ensemble Kalman filter
+(analysis/assimilation.py, docs/twin.md "Assimilation"): its members are driven by the input
+channel and corrected by the measured output block by block; it publishes, at the measured output's
+rate, the forecast (the ensemble mean before the update that uses the sample) on
+`twin/output/velocity`, measured - forecast on `twin/residual`, the normalised innovation on
+`twin/innovation` and the ensemble's spread of the output on `twin/spread`; its diagnostics go WARN
+when the change detector says the rig no longer behaves as the scene.
 """
 
 from __future__ import annotations
@@ -19,18 +27,27 @@ from typing import Any
 import numpy as np
 from granchain_msgs.msg import WaveformBlock
 
+from ..analysis.assimilation import AssimilationSettings, EnsembleTwin, TwinSamples
+from ..analysis.calibration.data import noise_floor
 from ..base.errors import SceneError
 from ..physics import Block, ChainStepper
 from ..physics.measured import MIN_SAMPLES_PER_PERIOD, DriveStream
 from ..physics.scene import Scene, scene_from_dict, yaml_load
 from ..physics.stability import check_step
-from .common import ERROR, OK, GranchainNode, reader_qos, spin_node, stream_qos
+from .common import ERROR, OK, WARN, GranchainNode, reader_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 from .parameters import Changes, NodeParameters, Others, param
 from .vibrometer import channel_topic
 
 TWIN_OUTPUT_TOPIC = "twin/output/velocity"
 RESIDUAL_TOPIC = "twin/residual"
+INNOVATION_TOPIC = "twin/innovation"  # the assimilating twin's normalised innovation (dimensionless)
+SPREAD_TOPIC = "twin/spread"  # its ensemble's standard deviation of the output [m/s]
+#: What the twin publishes: its `published` key -> topic.
+TWIN_PUBLISHED = {"output": TWIN_OUTPUT_TOPIC, "residual": RESIDUAL_TOPIC, "innovation": INNOVATION_TOPIC,
+                  "spread": SPREAD_TOPIC}  # fmt: skip
+#: Samples of a channel the assimilating twin estimates its noise floor from when not given.
+NOISE_SAMPLES = 1024
 
 
 def twin_scene(scene_yaml: str) -> Scene:
@@ -48,6 +65,31 @@ def _check_scene_yaml(value: str, others: Others) -> str:
     return value
 
 
+def twin_metadata(scene: Scene, parameters: dict[str, Any] | None = None) -> dict[str, str]:
+    """The session's record of the twin (metadata `granchain_twin`): its scene as it ran (with the calibration
+    section, the provenance) and a one-line summary of what it is."""
+    calibration = scene.raw.get("calibration") or {}
+    parameters = dict(parameters or {})
+    how = (f"assimilating ({parameters.get('members', 32)} members, update every {parameters.get('block', 5)} "
+           "samples)" if parameters.get("assimilate") else "open loop")  # fmt: skip
+    if calibration:
+        fitted = ", ".join(f"{k} = {v.get('value'):.6g} +/- {v.get('sigma'):.2g}"
+                           for k, v in (calibration.get("fitted") or {}).items() if isinstance(v, dict))  # fmt: skip
+        window = calibration.get("window")
+        origin = (f"calibrated from {calibration.get('source', '?')} (sha256 {str(calibration.get('sha256', '?'))[:12]}"
+                  f", window {window * 1e6 if window else float('nan'):.1f} us: {fitted})")  # fmt: skip
+    else:
+        origin = "not calibrated (no calibration section)"
+    return {"summary": f"{scene.name}, {origin}, {how}", "scene": scene.to_yaml(),
+            "parameters": yaml_dump_parameters(parameters)}  # fmt: skip
+
+
+def yaml_dump_parameters(parameters: dict[str, Any]) -> str:
+    import yaml
+
+    return yaml.safe_dump(parameters, sort_keys=True)
+
+
 class TwinParameters(NodeParameters):
     """The twin node's parameter (docs/nodes.md shows it)."""
 
@@ -58,6 +100,17 @@ class TwinParameters(NodeParameters):
         allowed="a scene that loads, solver verlet",
         check=_check_scene_yaml,
     )
+    assimilate: bool = param(False, "an ensemble Kalman filter keeps the twin on the measured output",
+                             changes=Changes.UNTIL_RUN)  # fmt: skip
+    members: int = param(32, "ensemble members (with assimilate)", "", 4, 1024, changes=Changes.UNTIL_RUN)
+    block: int = param(5, "measured output samples per update (with assimilate)", "", 1, 1000,
+                       changes=Changes.UNTIL_RUN)  # fmt: skip
+    seed: int = param(0, "seed of the members' drive noise (with assimilate)", "", 0, 2**63 - 1,
+                      changes=Changes.UNTIL_RUN)  # fmt: skip
+    output_noise: float = param(0.0, f"the output channel's noise floor; 0: estimated from its first {NOISE_SAMPLES} "
+                                "samples (with assimilate)", "m/s", 0.0, 1.0e3, changes=Changes.UNTIL_RUN)  # fmt: skip
+    input_noise: float = param(0.0, f"the input channel's noise floor; 0: estimated from its first {NOISE_SAMPLES} "
+                               "samples (with assimilate)", "m/s", 0.0, 1.0e3, changes=Changes.UNTIL_RUN)  # fmt: skip
 
 
 PARAMETERS = TwinParameters.table
@@ -83,23 +136,36 @@ class TwinNode(GranchainNode):
         self.measured: list[np.ndarray] = []  # m/s, the measured output channel
         self.measured_samples = 0
         self.measured_rate = 0.0  # Hz
+        self.input_rate = 0.0  # Hz
         self.measured_offset = 0  # measured output samples before the twin's t = 0 (not compared)
         self.residual_done = 0  # residual samples published up to (index from the twin's t = 0)
         self.residual_count = 0  # residual samples published
         self.residual_sum2 = 0.0  # m^2/s^2, sum of residual^2 published
         self.output_sum2 = 0.0  # m^2/s^2, sum of measured output^2 at those samples
         self.done = False
-        self._sequence = {"output": 0, "residual": 0}
-        self._output_pub = self.create_publisher(WaveformBlock, TWIN_OUTPUT_TOPIC, stream_qos())
-        self._residual_pub = self.create_publisher(WaveformBlock, RESIDUAL_TOPIC, stream_qos())
+        self.residuals: list[np.ndarray] = []  # m/s, the residual published, in order (the run's summary)
+        self.flagged_at: float | None = None  # s from the twin's t = 0, where the change flag rose (assimilate)
+        self.ensemble: EnsembleTwin | None = None
+        self._held = {"input": [], "output": []}  # samples held until the noise floors are estimated (assimilate)
+        self._sequence = {key: 0 for key in TWIN_PUBLISHED}
+        self._pubs = {key: self.create_publisher(WaveformBlock, topic, stream_qos())
+                      for key, topic in TWIN_PUBLISHED.items()}  # fmt: skip
         self.create_subscription(WaveformBlock, channel_topic("input"), self._on_input, reader_qos())
         self.create_subscription(WaveformBlock, channel_topic("output"), self._on_output, reader_qos())
-        self.report(OK, f"ready: {self.scene.name}, {self.scene.spheres} spheres, {self.stepper.grid.steps} steps")
+        kind = f", assimilating ({self.params.members} members)" if self.params.assimilate else ""
+        self.report(OK, f"ready: {self.scene.name}, {self.scene.spheres} spheres, {self.stepper.grid.steps} steps"
+                    f"{kind}")  # fmt: skip
 
     @property
     def published(self) -> dict[str, int]:
-        """Blocks published so far on twin/output/velocity ("output") and twin/residual ("residual")."""
+        """Blocks published so far on each of `TWIN_PUBLISHED`'s topics, by its key."""
         return dict(self._sequence)
+
+    @property
+    def residual(self) -> np.ndarray:
+        """The residual published so far [m/s], from the twin's t = 0 (open loop: measured - twin; assimilating:
+        measured - forecast), at the measured output's rate."""
+        return np.concatenate(self.residuals) if self.residuals else np.zeros(0)
 
     def done_with(self, input_blocks: int, output_blocks: int) -> bool:
         """Whether the twin has taken `input_blocks` input and `output_blocks` output blocks (or has stopped)."""
@@ -137,6 +203,10 @@ class TwinNode(GranchainNode):
             self.begin_run()
             self.stream = DriveStream(msg.sample_rate)
             self.start = seconds(msg.header.stamp)
+            self.input_rate = msg.sample_rate
+        if self.params.assimilate:
+            self._assimilate(from_field(msg.samples).copy(), None)
+            return
         self.stream.extend(from_field(msg.samples))
         try:
             self._step()
@@ -170,7 +240,7 @@ class TwinNode(GranchainNode):
                             target=f"sphere_{self.scene.spheres}", samples=to_field(velocity))  # fmt: skip
         msg.header.stamp = stamp(self.start + self.twin_samples * self.scene.output_interval)
         msg.header.frame_id = msg.target
-        self._output_pub.publish(msg)
+        self._pubs["output"].publish(msg)
         self._sequence["output"] += 1
         self.twin_output.append(velocity)
         self.twin_samples += len(velocity)
@@ -186,6 +256,9 @@ class TwinNode(GranchainNode):
                             f"({self.scene.output_rate:g} Hz) divided by a whole number: no residual")  # fmt: skip
                 return
             self._first_output = seconds(msg.header.stamp)
+        if self.params.assimilate:
+            self._assimilate(None, from_field(msg.samples).copy())
+            return
         self.measured.append(from_field(msg.samples).copy())
         self.measured_samples += len(msg.samples)
         self._publish_residual()
@@ -214,9 +287,97 @@ class TwinNode(GranchainNode):
                             target=f"sphere_{self.scene.spheres}", samples=to_field(residual))  # fmt: skip
         msg.header.stamp = stamp(self.start + first / self.measured_rate)
         msg.header.frame_id = msg.target
-        self._residual_pub.publish(msg)
+        self._pubs["residual"].publish(msg)
         self._sequence["residual"] += 1
+        self.residuals.append(residual)
         self.residual_done = last
+
+    # ----------------------------------------------------------------------------- assimilating
+
+    def _assimilate(self, inputs: np.ndarray | None, outputs: np.ndarray | None) -> None:
+        """Feed the ensemble (started once both channels are there and their noise floors known); publish."""
+        if self.done:
+            return
+        for key, samples in (("input", inputs), ("output", outputs)):
+            if samples is not None:
+                self._held[key].append(samples)
+        if self.ensemble is None and not self._start_ensemble():
+            return
+        held = {key: np.concatenate(pieces) if pieces else np.zeros(0) for key, pieces in self._held.items()}
+        self._held = {"input": [], "output": []}
+        try:
+            out = self.ensemble.feed(held["input"], held["output"])
+        except Exception as exc:  # a non-finite state: report, stay up
+            self.report(ERROR, f"the assimilating twin stopped at sample {self.ensemble.done}: {exc}")
+            self.done = True
+            return
+        if out is not None:
+            self._publish_samples(out)
+        if self.ensemble.done > self.ensemble.last_sample:
+            self.done = True
+            if self.flagged_at is None:
+                self.report(OK, "done", simulated_time=self.ensemble.done / self.measured_rate,
+                            residual_rms=self.residual_rms)  # fmt: skip
+
+    def _start_ensemble(self) -> bool:
+        """The ensemble, once the input and output rates agree and the noise floors are known (given or estimated
+        from the first `NOISE_SAMPLES` of each channel); False: not yet (or refused, reported)."""
+        if not self.measured_rate or self.stream is None:
+            return False
+        if abs(self.measured_rate - self.input_rate) > 1e-9 * self.input_rate:
+            self.report(ERROR, f"the measured output ({self.measured_rate:g} Hz) and input ({self.input_rate:g} Hz) "
+                        "are not sampled alike: the assimilating twin needs both at one rate")  # fmt: skip
+            self.done = True
+            return False
+        offset = round((self.start - self._first_output) * self.measured_rate)  # output samples before t = 0
+        if offset < 0:
+            self.report(ERROR, "the measured output starts after the input: the assimilating twin needs both from "
+                        "its t = 0")  # fmt: skip
+            self.done = True
+            return False
+        held = {key: np.concatenate(pieces) for key, pieces in self._held.items()}
+        held["output"] = held["output"][offset:]
+        noises = [self.params.output_noise, self.params.input_noise]
+        for i, key in enumerate(("output", "input")):
+            if not noises[i]:
+                if len(held[key]) < NOISE_SAMPLES:
+                    return False
+                noises[i] = noise_floor(held[key][:NOISE_SAMPLES], self.measured_rate)
+        settings = AssimilationSettings(members=self.params.members, block=self.params.block, seed=self.params.seed)
+        try:
+            self.ensemble = EnsembleTwin(self.scene, self.measured_rate, noises[0], noises[1], settings)
+        except ValueError as exc:
+            self.report(ERROR, f"the assimilating twin cannot start: {exc}")
+            self.done = True
+            return False
+        self._held = {key: [held[key]] for key in held}
+        return True
+
+    def _publish_samples(self, out: TwinSamples) -> None:
+        """The forecast, residual, normalised innovation and spread of the samples `out` holds; the change flag."""
+        rate = self.measured_rate
+        stamp_at = stamp(self.start + out.first / rate)
+        for key, values, unit in (("output", out.forecast, "m/s"), ("residual", out.residual, "m/s"),
+                                  ("innovation", out.innovation, "1"), ("spread", out.spread, "m/s")):  # fmt: skip
+            msg = WaveformBlock(sequence=self._sequence[key], sample_rate=rate, quantity="velocity", unit=unit,
+                                source=WaveformBlock.SOURCE_SIMULATED, target=f"sphere_{self.scene.spheres}",
+                                samples=to_field(np.ascontiguousarray(values)))  # fmt: skip
+            msg.header.stamp = stamp_at
+            msg.header.frame_id = msg.target
+            self._pubs[key].publish(msg)
+            self._sequence[key] += 1
+        self.residuals.append(out.residual)
+        measured = out.forecast + out.residual
+        self.twin_samples += len(out.forecast)
+        self.residual_count += len(out.residual)
+        self.residual_sum2 += float(out.residual @ out.residual)
+        self.output_sum2 += float(measured @ measured)
+        flagged = self.ensemble.flagged_at
+        if flagged is not None and self.flagged_at is None:
+            self.flagged_at = flagged / rate
+            self.report(WARN, f"the rig has changed: the twin's normalised innovation passed the change detector's "
+                        f"threshold at {self.flagged_at * 1e6:.1f} us (the scene no longer explains the output)",
+                        change_time=self.flagged_at)  # fmt: skip
 
 
 def main(args: list[str] | None = None) -> int:

@@ -25,7 +25,7 @@ from .common import OK, WARN, GranchainNode, reader_qos, spin_node
 from .convert import from_field, seconds
 from .parameters import Changes, NodeParameters, param
 from .spectrum import SPECTRUM_TOPIC
-from .twin import RESIDUAL_TOPIC, TWIN_OUTPUT_TOPIC
+from .twin import INNOVATION_TOPIC, RESIDUAL_TOPIC, SPREAD_TOPIC, TWIN_OUTPUT_TOPIC
 from .vibrometer import CHANNELS, channel_topic
 
 #: What the visualiser shows: topic -> message type.
@@ -34,7 +34,12 @@ VIEWED_TOPICS = {channel_topic(c): WaveformBlock for c in CHANNELS} | {
     STATE_TOPIC: ChainState,
     TWIN_OUTPUT_TOPIC: WaveformBlock,  # the live twin (granchain run --twin): overlaid on the measured output
     RESIDUAL_TOPIC: WaveformBlock,
+    INNOVATION_TOPIC: WaveformBlock,  # the assimilating twin's normalised innovation and ensemble spread
+    SPREAD_TOPIC: WaveformBlock,
 }
+#: The twin's topics and what `RunViews.twin` calls each.
+TWIN_KINDS = {TWIN_OUTPUT_TOPIC: "output", RESIDUAL_TOPIC: "residual", INNOVATION_TOPIC: "innovation",
+              SPREAD_TOPIC: "spread"}  # fmt: skip
 
 
 def spectrum_summary(msg: Spectrum) -> str:
@@ -57,9 +62,9 @@ def channel_of(topic: str) -> str:
 
 def log_message(views: RunViews, topic: str, msg: Any) -> None:
     """Log one message of a viewed topic."""
-    if isinstance(msg, WaveformBlock) and topic.rstrip("/").endswith((TWIN_OUTPUT_TOPIC, RESIDUAL_TOPIC)):
-        kind = "residual" if topic.rstrip("/").endswith(RESIDUAL_TOPIC) else "output"
-        views.twin(kind, seconds(msg.header.stamp), msg.sample_rate, from_field(msg.samples))
+    twin = [kind for suffix, kind in TWIN_KINDS.items() if topic.rstrip("/").endswith(suffix)]
+    if isinstance(msg, WaveformBlock) and twin:
+        views.twin(twin[0], seconds(msg.header.stamp), msg.sample_rate, from_field(msg.samples))
     elif isinstance(msg, WaveformBlock):
         channel = channel_of(topic)
         views.waveform(channel, seconds(msg.header.stamp), msg.sample_rate, from_field(msg.samples))

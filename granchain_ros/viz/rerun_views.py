@@ -93,6 +93,15 @@ def blueprint() -> Any:
     )
 
 
+#: The twin's series: kind -> (entity, label, colour).
+TWIN_SERIES = {
+    "output": ("waveforms/twin_output", "twin output (last sphere)", [220, 40, 40]),
+    "residual": ("residual/measured_minus_twin", "measured - twin output", [30, 90, 200]),
+    "innovation": ("residual/normalised_innovation", "normalised innovation (dimensionless)", [120, 60, 160]),
+    "spread": ("residual/ensemble_spread", "ensemble spread of the output", [40, 160, 80]),
+}
+
+
 class RunViews:
     """Logs one run into a Rerun recording stream (`recording`), block by block."""
 
@@ -131,14 +140,14 @@ class RunViews:
 
     def twin(self, kind: str, start: float, sample_rate: float, samples: np.ndarray) -> None:
         """A block of the live twin [m/s]: its output ("output", overlaid on the measured output in
-        waveforms/twin_output) or measured - twin ("residual", in residual/measured_minus_twin)."""
+        waveforms/twin_output), measured - twin ("residual", in residual/measured_minus_twin), and the
+        assimilating twin's normalised innovation ("innovation", dimensionless, residual/normalised_innovation)
+        and ensemble spread of the output ("spread", residual/ensemble_spread)."""
         samples = np.asarray(samples, dtype=float)
         if not len(samples):
             return
-        entity = "waveforms/twin_output" if kind == "output" else "residual/measured_minus_twin"
+        entity, label, colour = TWIN_SERIES[kind]
         if entity not in self._series_named:
-            label, colour = (("twin output (last sphere)", [220, 40, 40]) if kind == "output"
-                             else ("measured - twin output", [30, 90, 200]))  # fmt: skip
             self.recording.log(entity, self.rr.SeriesLines(names=label, colors=[colour]), static=True)
             self._series_named.add(entity)
         self._columns(entity, start + np.arange(len(samples)) / sample_rate, samples)

@@ -38,6 +38,8 @@ class SessionSummary:
     sizes: dict[str, int] | None = None  # topic -> bytes of its serialized messages (`inspect_session(sizes=True)`)
     file_bytes: int = 0  # bytes of the MCAP files on disk
     compression: tuple[str, ...] = ()  # the chunk compressions the files use ("none" for uncompressed chunks)
+    #: s, the first and last message stamp (simulated time; granchain sessions since the assimilating twin)
+    simulated: tuple[float, float] | None = None
 
     @property
     def duration(self) -> float:
@@ -52,7 +54,10 @@ class SessionSummary:
         state = f"salvaged by granchain recover from {self.recovered_from}" if self.recovered_from else "complete"
         writer = f"recorded with granchain {self.version}" if self.version else f"written by {self.library or '?'}"
         kind = f"bag ({len(self.files)} file{'s' * (len(self.files) != 1)})" if self.path.is_dir() else "session"
-        out = [f"{kind} {self.path}: {state}, {writer}, {self.duration:.3f} s of messages"]
+        span = ""
+        if self.simulated is not None:
+            span = f"; simulated time {self.simulated[0] * 1e6:.1f} .. {self.simulated[1] * 1e6:.1f} us"
+        out = [f"{kind} {self.path}: {state}, {writer}, {self.duration:.3f} s of messages (wall clock){span}"]
         if self.namespace != "/":
             out.append(f"  namespace {self.namespace}")
         if self.sizes is not None:
@@ -64,9 +69,15 @@ class SessionSummary:
             gaps = f", gaps {self.gaps[topic]}" if topic in self.gaps else ""
             size = f" {self.sizes.get(topic, 0):11d} bytes" if self.sizes is not None else ""
             out.append(f"  {topic:{width}s} {type_name:34s} {count:7d} messages{size}{gaps}")
+        twin = self.metadata.get("granchain_twin", {})
+        if twin:
+            out.append(f"twin: {twin.get('summary', '')}")
         if self.scene:
             out.append("stored scene:")
             out.extend("  " + line for line in self.scene.splitlines())
+        if twin.get("scene"):
+            out.append("the twin's scene (as it ran, with its calibration's provenance):")
+            out.extend("  " + line for line in twin["scene"].splitlines())
         return out
 
 
@@ -129,6 +140,12 @@ def inspect_session(path: str | Path, strict: bool = True, sizes: bool = False) 
     except (yaml.YAMLError, AttributeError, TypeError, ValueError):
         raise SessionError(f"{files[0]}: its granchain_recording metadata (the gaps per topic) is damaged") from None
     namespace = own.get("namespace", "/") or "/"
+    simulated = None
+    try:
+        if "simulated_start" in recording:
+            simulated = (float(recording["simulated_start"]), float(recording["simulated_end"]))
+    except (KeyError, ValueError):
+        raise SessionError(f"{files[0]}: its granchain_recording metadata (the simulated span) is damaged") from None
     return SessionSummary(
         path=Path(path),
         topics=topics,
@@ -146,6 +163,7 @@ def inspect_session(path: str | Path, strict: bool = True, sizes: bool = False) 
         sizes=topic_sizes,
         file_bytes=sum(f.stat().st_size for f in files),
         compression=tuple(sorted(compressions)),
+        simulated=simulated,
     )
 
 

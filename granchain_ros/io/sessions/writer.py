@@ -112,6 +112,7 @@ class SessionWriter:
         self.scene_yaml = scene_yaml
         self.namespace = namespace
         self.closed = False
+        self.stamps: list[int] = []  # ns, the smallest and largest publish time (header stamp: simulated time)
         # Written at once (outside chunks): even a killed recording says what it is.
         self._writer.add_metadata("granchain", {"scene": scene_yaml, "version": __version__, "namespace": namespace})
 
@@ -141,8 +142,11 @@ class SessionWriter:
         )
         self.topics[topic] = TopicStats(type_name, qos_profiles=list(qos_profiles))
 
-    def write(self, topic: str, data: bytes, log_time: int, publish_time: int, sequence: int | None = None) -> None:
-        """One serialized (CDR) message; `sequence` (the message's own block number) is checked for gaps."""
+    def write(self, topic: str, data: bytes, log_time: int, publish_time: int, sequence: int | None = None,
+              span: tuple[int, int] | None = (-1, -1)) -> None:  # fmt: skip
+        """One serialized (CDR) message; `sequence` (the message's own block number) is checked for gaps; `span`
+        [ns] the simulated time the message covers (default: its publish time; None: it is stamped by a wall clock,
+        /diagnostics, and left out of the record's simulated span)."""
         stats = self.topics[topic]
         if sequence is not None:
             if stats.next_sequence is not None and sequence != stats.next_sequence:
@@ -151,6 +155,9 @@ class SessionWriter:
         stats.count += 1
         stats.first = log_time if stats.first is None else min(stats.first, log_time)
         stats.last = max(stats.last, log_time)
+        if span is not None:
+            lo, hi = (publish_time, publish_time) if span == (-1, -1) else span
+            self.stamps = [min(self.stamps[0], lo), max(self.stamps[1], hi)] if self.stamps else [lo, hi]
         self._writer.add_message(self._channels[topic], log_time=log_time, data=data, publish_time=publish_time,
                                  sequence=stats.count - 1)  # fmt: skip
 
@@ -169,7 +176,10 @@ class SessionWriter:
         try:
             if self._file.broken:
                 return
-            self._writer.add_metadata("granchain_recording", {"gaps": yaml.safe_dump(self.gaps(), sort_keys=True)})
+            recording = {"gaps": yaml.safe_dump(self.gaps(), sort_keys=True)}
+            if self.stamps:  # the record's span in simulated time (the messages' stamps), apart from the wall clock's
+                recording["simulated_start"], recording["simulated_end"] = (f"{t * 1e-9:.12g}" for t in self.stamps)
+            self._writer.add_metadata("granchain_recording", recording)
             information = rosbag2_metadata(self.topics, [self.target.mcap.name], {"granchain_version": __version__})
             self._writer.add_metadata("rosbag2", {"serialized_metadata": rosbag2_yaml(information)})
             self._writer.finish()
