@@ -158,6 +158,8 @@ class _Members:
         self.u, self.v, self.a = (np.zeros((count, n)) for _ in range(3))
         self.known = np.zeros(count, dtype=np.bool_)
         self.tables = np.zeros((count, 3, 1024))  # each member's drive: velocity, slope, displacement
+        self.base = np.zeros((count, 1024))  # m, the displacement integrated from the velocities alone
+        self.offset = np.zeros(count)  # m, the updates' shifts of the tip's displacement, summed
         assert self.plastic.shape[1] == PLASTIC_ROWS
 
     def hold(self, samples: int) -> None:
@@ -167,6 +169,14 @@ class _Members:
             grown = np.zeros((self.count, 3, max(samples, 2 * size)))
             grown[:, :, :size] = self.tables
             self.tables = grown
+            base = np.zeros((self.count, grown.shape[2]))
+            base[:, :size] = self.base
+            self.base = base
+
+    def shift_tip(self, lo: int, hi: int) -> None:
+        """The displacement table of samples lo <= k < hi: the integrated velocities plus the members' offsets (the
+        same sum whichever call fills an entry, so the numbers do not depend on how the record arrives)."""
+        self.tables[:, 2, lo:hi] = self.base[:, lo:hi] + self.offset[:, None]
 
     def advance(self, first: int, last: int) -> np.ndarray:
         """Every member from output sample `first` to `last`; the last sphere's velocity at samples first..last."""
@@ -212,7 +222,8 @@ class EnsembleTwin:
         count = self.settings.members if self.settings.assimilate else 1
         self.members = _Members(scene, rate, count)
         self.last_sample = int(math.floor((duration or scene.duration) * rate + 1e-9))  # the last sample compared
-        self.rng = np.random.default_rng(self.settings.seed)
+        # one generator per member: its drive noise is the same however the record is cut into blocks
+        self.rngs = [np.random.default_rng([self.settings.seed, s]) for s in range(count)]
         self.record = _Record()
         self.done = 0  # output samples the twin has given (sample 0: the chain at rest)
         self.detector = ChangeDetector(self.settings)
@@ -250,14 +261,17 @@ class EnsembleTwin:
         m = self.members
         start, count = self.record.inputs, m.count
         m.hold(start + len(samples))
-        noise = self.input_noise * self.rng.standard_normal((count, len(samples))) if self.input_noise else 0.0
+        noise = 0.0
+        if self.input_noise:
+            noise = self.input_noise * np.array([rng.standard_normal(len(samples)) for rng in self.rngs])
         m.tables[:, 0, start : start + len(samples)] = samples[None, :] + noise
         self.record.inputs += len(samples)
         hi = self.record.inputs - 1
         if hi > self._filled:
             h = 1.0 / self.rate
             for s in range(count):
-                extend_tables(m.tables[s, 0], m.tables[s, 1], m.tables[s, 2], 0, self._filled, hi, h)
+                extend_tables(m.tables[s, 0], m.tables[s, 1], m.base[s], 0, self._filled, hi, h)
+            m.shift_tip(self._filled, hi)
             self._filled = hi
 
     def _rest_sample(self) -> TwinSamples:
@@ -312,8 +326,8 @@ class EnsembleTwin:
             return np.full(len(d), np.nan), 0.0
         n = m.n
         m.u[:], m.v[:] = new[:, :n], new[:, n : 2 * n]
-        shift = new[:, 2 * n] - offsets
-        m.tables[:, 2, last : self._filled] += shift[:, None]  # the tip's displacement from the update on
+        m.offset += new[:, 2 * n] - offsets
+        m.shift_tip(last, self._filled)  # the tip's displacement from the update on
         m.known[:] = False  # the accelerations follow the new state
         p_by = x_anom[:, 2 * n] @ y_anomalies / (count - 1)
         scale = float(p_by @ np.linalg.solve(s, p_by))
