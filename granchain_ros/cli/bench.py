@@ -1,4 +1,4 @@
-"""`granchain bench {compile,throughput,pipeline,accuracy,effects,stress,calibrate,sweep,design}`: ratios measured
+"""`granchain bench {compile,throughput,pipeline,accuracy,effects,stress,calibrate,twin,sweep,design}`: ratios measured
 side by side.
 
 Each writes Markdown to the terminal; with `--markdown FILE` it also rewrites its own block of
@@ -101,6 +101,8 @@ BENCHMARKS: tuple[Benchmark, ...] = (
               lambda a, emit: _module("stress").stress(hard=a.hard, emit=emit)),
     Benchmark("calibrate", "granchain calibrate on a synthetic 6-sphere session; the measured drive's accuracy",
               None, 1, lambda a, emit: _module("calibrate").calibrate_benchmark(repeats=a.repeats, emit=emit)),
+    Benchmark("twin", "the assimilating twin over a 300 us record against the open-loop twin (goal 30 s)", None, 1,
+              lambda a, emit: _module("twin").twin_benchmark(repeats=a.repeats, emit=emit)),
     Benchmark("sweep", "scenes per second: the batch kernel against one scene at a time", _scene(), 3,
               lambda a, emit: _module("sweep").sweep_throughput(a.scene, repeats=a.repeats, emit=emit)),
     Benchmark("design", "a whole granchain design (search, margin, verification) against its 60 s goal",

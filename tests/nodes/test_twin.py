@@ -372,3 +372,84 @@ def test_rerun_and_view_overlay_the_twin_output_and_its_residual(tmp_path, capsy
         assert np.array_equal(column(rrd, "/residual/measured_minus_twin:Scalars:scalars"), residual)
     # the same scene's twin, driven by its own simulated input at 100 MHz, follows it to the interpolant's error
     assert np.max(np.abs(residual)) < 1e-6 * np.max(np.abs(twin))
+
+
+# ----------------------------------------------------------------------------- the assimilating twin
+
+
+def test_live_assimilating_twin_flags_a_changed_rig_and_its_record_is_whole(tmp_path, capsys):
+    """An independent rig whose damping goes up 30% at 100 us (of 150 us), played by a file source; the twin with
+    --assimilate publishes what `assimilate` computes offline (the same noise floors: the first 1024 samples of each
+    channel), its /diagnostics go WARN after the change, the run summary gives the residual per 50 us, and the
+    recording holds the twin's scene with its provenance and the record's simulated span."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    from independent_rig import write_changed_session
+    from rclpy.serialization import deserialize_message
+
+    from granchain_ros.analysis.assimilation import AssimilationSettings, assimilate
+    from granchain_ros.analysis.calibration.data import noise_floor
+    from granchain_ros.io.sessions.inspection import inspect_session
+    from granchain_ros.io.sessions.reader import iter_session_messages
+
+    rig = Rig(spheres=5, damping=0.38, precompression=0.0085, q_factor=30.0)
+    changed = Rig(spheres=5, damping=0.38 * 1.3, precompression=0.0085, q_factor=30.0)
+    session = write_changed_session(tmp_path / "s.csv", rig, changed, at=100e-6, duration=150e-6, seed=6)
+    data = yaml.safe_load(load_scene("paper-6").to_yaml())
+    data["chain"]["spheres"] = 5
+    data["damping"], data["precompression"] = rig.damping, rig.precompression
+    data["effects"] = ["contact_damping", "precompression"]
+    data["horn"] = {"material": "chrome_steel", "drive": {"measured": "s.csv", "frequency": 73.0e3}}
+    data["duration"] = 149.8e-6
+    data["name"] = "calibrated-5"
+    data["calibration"] = {"source": str(session), "window": 60e-6}  # provenance, as calibrate writes it (in part)
+    calibrated = tmp_path / "C.yaml"
+    calibrated.write_text(yaml.safe_dump(data))
+    recording = tmp_path / "twin.mcap"
+    args = ["run", "paper-6", "--set", "chain.spheres=5", "--source", f"file:{session}", "--twin", str(calibrated),
+            "--assimilate", "--record", str(recording)]  # fmt: skip
+    assert main(args) == 0
+    text = capsys.readouterr().out
+    record = np.loadtxt(session, delimiter=",", skiprows=1)
+    inp, out = record[:, 1], record[:, 2]
+    floors = noise_floor(out[:1024], RATE), noise_floor(inp[:1024], RATE)
+    offline, twin = assimilate(load_scene(calibrated), RATE, inp, out, *floors, AssimilationSettings())
+    for topic, expected in (("twin/output/velocity", offline.forecast), ("twin/residual", offline.residual),
+                            ("twin/innovation", offline.innovation), ("twin/spread", offline.spread)):  # fmt: skip
+        msgs, got = _blocks(recording, topic)
+        assert msgs[0].sample_rate == RATE
+        assert np.array_equal(got, expected), topic
+    assert 100e-6 <= twin.flagged_at / RATE <= 150e-6
+    warned = []
+    for _, _, _, _, raw in iter_session_messages(recording, ["/diagnostics"]):
+        warned += [s.message for s in deserialize_message(raw, DiagnosticArray).status
+                   if s.level == b"\x01" and "twin" in s.name]  # fmt: skip
+    assert any("the rig has changed" in m for m in warned), warned
+    assert f"raised at {twin.flagged_at / RATE * 1e6:.1f} us" in text
+    assert "twin forecast residual rms per 50 us segment" in text and "over the fitted window (60.0 us)" in text
+    summary = inspect_session(recording)
+    assert summary.simulated == pytest.approx((0.0, 150e-6), abs=1e-9)  # the file source's record: 150 us
+    lines = "\n".join(summary.lines())
+    assert "(wall clock); simulated time 0.0 .. 150.0 us" in lines
+    assert "twin: calibrated-5" in lines and "assimilating (32 members" in lines
+    assert f"calibrated from {session}" in lines
+    assert "the twin's scene" in lines and "damping: 0.38" in lines
+
+
+@pytest.mark.parametrize(
+    "extra, problem",
+    [(["--assimilate", "--members", "2"], "--members"), (["--block", "2000"], "--block"), (["--out", "t.csv"], ".npz")],
+)
+def test_twin_replay_refuses_bad_options_with_one_line(tmp_path, capsys, extra, problem):
+    t = np.arange(600) / RATE
+    source = write_csv(tmp_path / "s.csv", t, np.sin(2 * np.pi * 73e3 * t), np.zeros_like(t))
+    assert main(["twin", str(source), "--scene", "paper-3", *extra]) == 2
+    assert problem in one_line_error(capsys, "option error")
+
+
+def test_twin_replay_refuses_a_record_without_an_output_channel_and_run_assimilate_without_twin(tmp_path, capsys):
+    t = np.arange(600) / RATE
+    source = write_csv(tmp_path / "s.csv", t, np.zeros_like(t), header="time [s],input [m/s]")
+    assert main(["twin", str(source), "--scene", "paper-3"]) == 2
+    assert "output channel" in one_line_error(capsys)
+    assert main(["run", "paper-3", "--assimilate"]) == 2
+    assert "--twin" in one_line_error(capsys, "option error")
