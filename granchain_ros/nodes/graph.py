@@ -437,6 +437,10 @@ def _readers_took_twin(readers: list, twin: TwinNode, executor: object) -> None:
         r.count(topic) < twin.published[key] for r in readers for key, topic in TWIN_PUBLISHED.items()
     ):
         executor.spin_once(timeout_sec=0.02)
+    if twin.flagged_at is not None:  # let the recorder take the twin's change report (/diagnostics WARN) too
+        deadline = time.perf_counter() + 0.3
+        while time.perf_counter() < deadline:
+            executor.spin_once(timeout_sec=0.01)
 
 
 def _took_every_block(collector: Collector, replay: ReplayNode, spectrum: SpectrumNode, executor: object) -> bool:

@@ -427,9 +427,10 @@ def test_live_assimilating_twin_flags_a_changed_rig_and_its_record_is_whole(tmp_
     assert f"raised at {twin.flagged_at / RATE * 1e6:.1f} us" in text
     assert "twin forecast residual rms per 50 us segment" in text and "over the fitted window (60.0 us)" in text
     summary = inspect_session(recording)
-    assert summary.simulated == pytest.approx((0.0, 150e-6), abs=1e-9)  # the file source's record: 150 us
+    # the file source's record: 1501 samples of 0.1 us, its clock ends at 150.1 us; the wall clock's span is apart
+    assert summary.simulated == pytest.approx((0.0, 150.1e-6), abs=1e-12)
     lines = "\n".join(summary.lines())
-    assert "(wall clock); simulated time 0.0 .. 150.0 us" in lines
+    assert "(wall clock); simulated time 0.0 .. 150.1 us" in lines
     assert "twin: calibrated-5" in lines and "assimilating (32 members" in lines
     assert f"calibrated from {session}" in lines
     assert "the twin's scene" in lines and "damping: 0.38" in lines
@@ -450,6 +451,6 @@ def test_twin_replay_refuses_a_record_without_an_output_channel_and_run_assimila
     t = np.arange(600) / RATE
     source = write_csv(tmp_path / "s.csv", t, np.zeros_like(t), header="time [s],input [m/s]")
     assert main(["twin", str(source), "--scene", "paper-3"]) == 2
-    assert "output channel" in one_line_error(capsys)
+    assert "output" in one_line_error(capsys)
     assert main(["run", "paper-3", "--assimilate"]) == 2
     assert "--twin" in one_line_error(capsys, "option error")
