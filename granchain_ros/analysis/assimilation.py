@@ -57,7 +57,7 @@ class AssimilationSettings:
     block: int = 5  # output samples per update
     inflation: float = 1.05  # multiplicative, on the anomalies before each update
     seed: int = 0  # of the members' drive noise
-    assimilate: bool = True  # False: one member on the record alone (the open-loop twin)
+    assimilate: bool = True  # False: one member on the record alone (the open-loop twin; no change detector)
     cusum_threshold: float = 40.0  # the NIS CUSUM's level for the change flag (log-likelihood units)
     offset_threshold: float = 10.0  # the tip-offset CUSUM's level for the change flag (standard deviations)
 
@@ -250,7 +250,11 @@ class EnsembleTwin:
                 pieces.append(self._rest_sample())
                 continue
             last = min(self.done - 1 + block, self.last_sample)
-            if last >= self.record.inputs - LOOKAHEAD or last >= self.record.outputs:
+            if not self.settings.assimilate:  # no update: one window as far as the record goes (the same numbers)
+                last = min(self.last_sample, self.record.inputs - LOOKAHEAD - 1, self.record.outputs - 1)
+                if last < self.done:
+                    break
+            elif last >= self.record.inputs - LOOKAHEAD or last >= self.record.outputs:
                 break
             pieces.append(self._window(self.done - 1, last))
         return _joined(pieces) if pieces else None
@@ -301,7 +305,7 @@ class EnsembleTwin:
             spread2 = np.zeros(len(y))
             nis = float(d @ d / r2)
             analysis, offset_z = mean, 0.0
-        level = self.detector.add(nis, len(y), offset_z, last)
+        level = self.detector.add(nis, len(y), offset_z, last) if self.settings.assimilate else 0.0
         self.done = last + 1
         one = np.array
         return TwinSamples(first + 1, mean, d, d / np.sqrt(spread2 + r2), np.sqrt(spread2), analysis, one([nis]),

@@ -119,11 +119,12 @@ def replay_lines(scene: Scene, samples: TwinSamples, twin: EnsembleTwin, rate: f
     if s.assimilate:
         lines.append(f"  ensemble spread of the output, mean {float(np.mean(samples.spread)):.3g} m/s; normalised "
                      f"innovation rms {float(np.sqrt(np.mean(samples.innovation**2))):.3g}")  # fmt: skip
-    if twin.flagged_at is not None:
+    if s.assimilate and twin.flagged_at is not None:
         lines.append(f"  change flag: raised at {twin.flagged_at / rate * 1e6:.1f} us (the rig no longer behaves as "
                      "the scene)")  # fmt: skip
-    else:
+    elif s.assimilate:
         lines.append("  change flag: not raised")
     simulated = len(samples.residual) / rate
-    lines.append(f"  {simulated * 1e6:.1f} us of record in {wall:.2f} s wall ({wall / simulated:.3g} x real time)")
+    lines.append(f"  {simulated * 1e6:.1f} us of record in {wall:.2f} s wall ({wall / simulated:.3g} x the record's "
+                 "duration)")  # fmt: skip
     return lines

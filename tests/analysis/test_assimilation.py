@@ -152,7 +152,7 @@ def test_a_damping_that_changes_halfway_raises_the_change_flag_within_50_us(tmp_
 @pytest.mark.parametrize("key, factor", [("damping", 1.3), ("damping", 0.7), ("precompression", 1.3),
                                          ("precompression", 0.7)])  # fmt: skip
 @pytest.mark.parametrize("seed", [3, 4])
-def test_changes_of_30_percent_are_flagged_within_50_us(tmp_path, key, factor, seed):
+def test_changes_of_30_percent_are_flagged_within_50_us(tmp_path, capsys, key, factor, seed):
     values = {"damping": RIG5.damping, "precompression": RIG5.precompression}
     values[key] *= factor
     changed = Rig(spheres=5, q_factor=30.0, **values)
@@ -160,6 +160,8 @@ def test_changes_of_30_percent_are_flagged_within_50_us(tmp_path, key, factor, s
     inp, out = read(path)
     samples, twin, _ = run_twin(twin_scene(RIG5, 299.8e-6, path), inp, out, seed=seed)
     assert twin.flagged_at is not None, (key, factor)
+    with capsys.disabled():
+        print(f"\n{key} x {factor}, seed {seed}: flagged {twin.flagged_at / RATE * 1e6 - 150:.1f} us after the change")
     assert 150e-6 <= twin.flagged_at / RATE <= 200e-6, (key, factor, twin.flagged_at)
 
 

@@ -58,7 +58,7 @@ def twin_benchmark(repeats: int = 1, members: int = 32, block: int = 5, emit: Em
          f"channels at 10 MHz with 1 mm/s rms noise, the twin on the same keys; {os.cpu_count()} cores; residual on "
          "the forecast (before the update that uses the sample) against the estimated noise floor.")  # fmt: skip
     emit("")
-    emit("| twin | wall time | x the open-loop twin | x real time | residual / noise floor | goal |")
+    emit("| twin | wall time | x the open-loop twin | wall / record's duration | residual / noise floor | goal |")
     emit("|---|---|---|---|---|---|")
     for label, wall, ratio in rows:
         goal = (f"<= {TWIN_GOAL:.0f} s ({'met' if wall <= TWIN_GOAL else 'missed'})" if "assimilating" in label
