@@ -406,7 +406,7 @@ def test_live_assimilating_twin_flags_a_changed_rig_and_its_record_is_whole(tmp_
     calibrated.write_text(yaml.safe_dump(data))
     recording = tmp_path / "twin.mcap"
     args = ["run", "paper-6", "--set", "chain.spheres=5", "--source", f"file:{session}", "--twin", str(calibrated),
-            "--assimilate", "--record", str(recording)]  # fmt: skip
+            "--assimilate", "--record", str(recording), "--rerun", str(tmp_path / "live.rrd")]  # fmt: skip
     assert main(args) == 0
     text = capsys.readouterr().out
     record = np.loadtxt(session, delimiter=",", skiprows=1)
@@ -418,6 +418,13 @@ def test_live_assimilating_twin_flags_a_changed_rig_and_its_record_is_whole(tmp_
         msgs, got = _blocks(recording, topic)
         assert msgs[0].sample_rate == RATE
         assert np.array_equal(got, expected), topic
+    from rerun.chunk import RrdReader
+
+    table = RrdReader(tmp_path / "live.rrd").stream().collect().reader(index="sim_time").to_arrow_table()
+    for entity, expected in (("residual/normalised_innovation", offline.innovation),
+                             ("residual/ensemble_spread", offline.spread)):  # fmt: skip
+        logged = [v[0] for v in table.column(f"/{entity}:Scalars:scalars").to_pylist() if v is not None]
+        assert np.array_equal(np.array(logged), expected), entity  # viewed in Rerun beside the residual
     assert 100e-6 <= twin.flagged_at / RATE <= 150e-6
     warned = []
     for _, _, _, _, raw in iter_session_messages(recording, ["/diagnostics"]):
