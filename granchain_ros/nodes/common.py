@@ -104,6 +104,8 @@ def unheard(node: Node) -> None:
         node.destroy_publisher(publisher)
 
 
+#: The exit code of an entry point stopped by SIGINT or SIGTERM (every granchain command's).
+EXIT_INTERRUPTED = 130
 #: A parameter every node reads at start (not declared): true refuses a parameter the node does not have.
 STRICT_PARAMETERS = "strict_parameters"
 #: Set by `spin_node`: this process runs one node (its executable), so every parameter given is meant for it.
@@ -276,6 +278,8 @@ class GranchainNode(Node):
         """Set the node's health status and publish it at once (logged when it changes, unless `quiet`)."""
         changed = self._health[:2] != (level, message)
         self._health = (level, message, values)
+        if not self.context.ok():  # stopping after a signal: neither /diagnostics nor /rosout can be published
+            return
         self._publish_health()
         if not changed or quiet:
             return
@@ -297,6 +301,8 @@ class GranchainNode(Node):
 
     def _publish_health(self) -> None:
         """/diagnostics, stamped in one time base for every node: the system (wall) clock, whatever use_sim_time."""
+        if not self.context.ok():  # stopping after a signal (rclpy shut the context down): nobody can hear it
+            return
         level, message, values = self._health
         status = DiagnosticStatus(
             level=level, name=self.get_fully_qualified_name(), message=message, hardware_id=self.hardware_id
@@ -475,7 +481,8 @@ def init_ros(args: list[str] | None = None) -> None:
 
 def _interrupt_by_raising() -> None:
     """SIGINT and SIGTERM raise KeyboardInterrupt from here on (the start-up handler of `granchain_ros` exits at
-    once). rclpy.init chains its own handlers to these: a running node stops through its clean-up and exits 0."""
+    once). rclpy.init chains its own handlers to these: a running node stops through its clean-up and exits 130
+    with one line (the signal contract of every entry point, docs/robustness.md)."""
     import signal
     import threading
 
@@ -487,11 +494,21 @@ def _interrupt_by_raising() -> None:
             signal.signal(sig, interrupt)
 
 
+def _ignore_signals() -> None:
+    """SIGINT and SIGTERM are ignored from here on (a node stopping after the first one)."""
+    import signal
+    import threading
+
+    if threading.current_thread() is threading.main_thread():
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
+
+
 def _interrupted_while_starting() -> int:
     import sys
 
     print("granchain: interrupted while starting; nothing was begun", file=sys.stderr)
-    return 130
+    return EXIT_INTERRUPTED
 
 
 def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int:
@@ -528,7 +545,12 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
         if rclpy.ok():
             raise
     finally:
+        _ignore_signals()  # the clean-up below is not cut short by a second signal (SIGTERM to the group after ^C)
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
-    return 0
+    # Only a signal (or a shutdown from outside, which only a signal's handler does here) ends a spinning node.
+    program = os.path.basename(sys.argv[0]) if sys.argv else ""
+    program = program if program.startswith("granchain") else "the node"
+    print(f"granchain: interrupted; {program} stopped cleanly", file=sys.stderr)
+    return EXIT_INTERRUPTED

@@ -604,7 +604,8 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
             continue
         proc.send_signal(signal.SIGINT)
         out, err = proc.communicate(timeout=SECONDS)
-        if proc.returncode != 0 or "Traceback" in err or "error" in err.lower():
+        said = [line for line in err.splitlines() if line.startswith("granchain: ")]
+        if proc.returncode != 130 or "Traceback" in err or "error" in err.lower() or len(said) != 1:
             problems.append(f"{' '.join(args)}: after Ctrl-C exit {proc.returncode}: {err[-500:]}")
     assert not problems, "\n".join(problems)
 
@@ -620,7 +621,9 @@ def test_an_unknown_node_parameter_is_a_warning_naming_the_nearest_one(tmp_path)
         out, err = proc.communicate(timeout=SECONDS)
     assert "[WARN]" in warned[0] and "unknown parameter bitz is ignored (the nearest it has is bits)" in warned[0]
     assert "unknown parameter nosuchparam is ignored" in warned[1] and "strict_parameters:=true" in warned[1]
-    assert proc.returncode == 0 and "Traceback" not in err  # the node is up (it has reported): a clean stop
+    # the node is up (it has reported): a clean stop, exit 130 and one line (the signal contract)
+    assert proc.returncode == 130 and "Traceback" not in err
+    assert err.splitlines()[-1] == "granchain: interrupted; granchain-vibrometer stopped cleanly", err
 
 
 def test_the_dask_dashboard_is_off_unless_asked_for_and_then_one_line_on_loopback(tmp_path):

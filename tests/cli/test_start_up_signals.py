@@ -3,7 +3,8 @@
 The signal is sent at a state, not after a time: `python -X importtime` writes a line to stderr as each
 module's import finishes, so the test waits for the line of a heavy import (numpy, rclpy, the command's
 own package) and signals then, while the rest of the imports are still to come. A node that is already
-spinning stops cleanly with exit 0 (tests/cli/test_hostile_inputs.py); here it is still starting.
+spinning stops cleanly, with exit 130 and one line too (test_every_running_entry_point_exits_130_on_a_signal
+below, tests/cli/test_hostile_inputs.py); here it is still starting.
 """
 
 from __future__ import annotations
@@ -73,3 +74,72 @@ def test_a_recording_signalled_as_soon_as_it_exists_is_a_valid_session(tmp_path,
     out, err = proc.communicate(timeout=60)
     assert proc.returncode == 130 and "Traceback" not in err, err
     assert inspect_session(path).complete  # finished, not merely recoverable
+
+
+def _entry_points() -> list[str]:
+    """Every console script setup.py installs (so that a new one cannot be left out of the test below)."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[2] / "setup.py").read_text()
+    return re.findall(r'"(granchain(?:-[a-z-]+)?) = granchain_ros\.', text)
+
+
+def test_every_running_entry_point_exits_130_on_a_signal(tmp_path):
+    """The signal contract once an entry point is up (each node has made its first report, `granchain run` its
+    first progress line): SIGINT and SIGTERM give exit 130 and one line, no traceback; a recording is kept whole.
+    Each node runs alone (discovery off), so none drives another."""
+    import os
+    from pathlib import Path
+
+    import yaml
+
+    from granchain_ros.io.sessions.inspection import inspect_session
+    from granchain_ros.physics import load_scene
+
+    csv = tmp_path / "s.csv"
+    csv.write_text("time [s],input [m/s],output [m/s]\n" + "".join(f"{k * 1e-7:.9e},0,0\n" for k in range(200)))
+    session = tmp_path / "session.mcap"
+    twin = tmp_path / "twin.yaml"
+    twin.write_text(yaml.safe_dump({"twin": {"ros__parameters": {"scene_yaml": load_scene("paper-3").to_yaml()}}}))
+    given = {
+        "granchain-chain": ["-p", "scene:=paper-3"],
+        "granchain-recorder": ["-p", f"path:={tmp_path / 'r.mcap'}"],
+        "granchain-file-source": ["-p", f"path:={csv}"],
+        "granchain-replay": ["-p", f"path:={session}"],
+        "granchain-visualiser": ["-p", f"rrd:={tmp_path / 'v.rrd'}"],
+        "granchain-twin": ["--params-file", str(twin)],
+    }
+    bin_folder = Path(sys.executable).parent
+    ingest = subprocess.run([str(bin_folder / "granchain"), "ingest", str(csv), "--record", str(session)],
+                            capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert ingest.returncode == 0, ingest.stderr
+    env = {**os.environ, "ROS_AUTOMATIC_DISCOVERY_RANGE": "OFF", "RCUTILS_LOGGING_BUFFERED_STREAM": "0"}
+    names = _entry_points()
+    assert len(names) == 11 and "granchain" in names, names
+    started = {}
+    for name in names:
+        argv = ["run", "paper-3", "--duration", "0.5"] if name == "granchain" else ["--ros-args", *given.get(name, [])]
+        started[name] = subprocess.Popen([str(bin_folder / name), *argv], stdout=subprocess.PIPE,
+                                         stderr=subprocess.PIPE, text=True, env=env)  # fmt: skip
+    problems = []
+    for k, (name, proc) in enumerate(started.items()):
+        first = proc.stderr.readline()  # the state: a node's first report, the run's first progress line
+        up = first.startswith("running paper-3 [") if name == "granchain" else first.startswith("[INFO]")
+        if not up:
+            problems.append(f"{name} did not come up: {first}{proc.stderr.read()[-500:] if proc.poll() else ''}")
+            proc.kill()
+            continue
+        sig = (signal.SIGINT, signal.SIGTERM)[k % 2]
+        proc.send_signal(sig)
+        out, err = proc.communicate(timeout=60)
+        said = [line for line in (first + err).splitlines() if line.startswith("granchain: ")]
+        if name == "granchain":  # the run: its summary says so (stdout), the rest of stderr is the progress bar
+            said = [line for line in out.splitlines() if "(interrupted)" in line]
+            others = [line for line in err.splitlines() if not line.startswith("running paper-3 [")]
+        else:
+            others = [] if said == [f"granchain: interrupted; {name} stopped cleanly"] else said
+        if proc.returncode != 130 or len(said) != 1 or others or "Traceback" in err:
+            problems.append(f"{name} after {sig.name}: exit {proc.returncode}: {out[-300:]} {err[-600:]}")
+    assert not problems, "\n".join(problems)
+    assert inspect_session(tmp_path / "r.mcap").complete  # the recorder's session, finished on the signal

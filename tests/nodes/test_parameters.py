@@ -35,8 +35,9 @@ GRAPH_NODES = {
 
 def node_entry(module: str, *ros_args: str) -> list[str]:
     """The command line of a node's entry point (as its console script runs it) with --ros-args."""
-    return [sys.executable, "-c", f"import sys; from granchain_ros.nodes.{module} import main; sys.exit(main())",
-            "--ros-args", *ros_args]  # fmt: skip
+    program = f"granchain-{module.replace('_', '-')}"
+    return [sys.executable, "-c", f"import sys; sys.argv[0] = {program!r}; from granchain_ros.nodes.{module} import "
+            "main; sys.exit(main())", "--ros-args", *ros_args]  # fmt: skip
 
 
 def test_docs_tables_are_the_declarations() -> None:
@@ -125,7 +126,9 @@ def test_an_integer_for_a_float_parameter_runs(module: str, argument: str, up: s
     finally:
         proc.send_signal(signal.SIGINT)
         _, rest = proc.communicate(timeout=30)
-    assert proc.returncode == 0 and "Traceback" not in rest, f"exit {proc.returncode}: {rest}"
+    # The signal contract: a running node stopped by SIGINT exits 130 with one line (its clean-up done).
+    assert proc.returncode == 130 and "Traceback" not in rest, f"exit {proc.returncode}: {rest}"
+    assert rest.splitlines()[-1] == f"granchain: interrupted; granchain-{module} stopped cleanly", rest
 
 
 def test_integers_for_floats_from_overrides_arguments_and_params_files(context, tmp_path: Path) -> None:  # noqa: ANN001
