@@ -213,7 +213,7 @@ def parse_lab(data: Any, path: str = "") -> LabConfig:
             "visa_library", library, 'must be a string ("" : the default VISA; @py : pyvisa-py; @ivi; FILE.yaml@sim)'
         )
     folder = str(Path(path).parent) if path else None
-    check_library(library, folder)  # its kind checked before anything reads or loads it
+    library = check_library(library, folder)  # checked before anything reads or loads it (a bare name: its file)
     if library not in ("@sim", "@py", "@ivi", "") and path:  # a path relative to lab.yaml, like every other in it
         if library.endswith("@sim"):
             library = f"{(Path(folder) / library[: -len('@sim')]).resolve()}@sim"
@@ -253,7 +253,7 @@ def _section(text: str, address: str) -> tuple[dict, str]:
     raw = dict(yaml.safe_load(text) or {})
     if address:
         raw["address"] = address
-    return raw, raw.pop("visa_library", "")
+    return raw, check_library(raw.pop("visa_library", "") or "")  # a node's instrument_yaml is checked the same way
 
 
 def generator_from_yaml(text: str, address: str = "") -> GeneratorConfig:

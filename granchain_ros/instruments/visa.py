@@ -6,6 +6,8 @@ Every command a driver sends goes through `VisaLink`, which turns pyvisa's error
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
 from typing import Any
 
 
@@ -18,42 +20,111 @@ class InstrumentError(RuntimeError):
 
 
 #: What lab.yaml's visa_library may be, in words.
-LIBRARY_ALLOWED = '"" (the default VISA), @py (pyvisa-py), @ivi, a VISA library file, or FILE.yaml@sim (pyvisa-sim)'
+LIBRARY_ALLOWED = ('"" (the default VISA), @py (pyvisa-py), @ivi, a VISA library file, a bare library name the '
+                   "system's loader finds (libvisa.so.7, or visa), or FILE.yaml@sim (pyvisa-sim)")  # fmt: skip
 
 
 #: Every VISA library exports these (VISA 5 / IVI-3.2); a shared object without them is not one.
 VISA_SYMBOLS = (b"viOpenDefaultRM", b"viOpen", b"viRead", b"viWrite")
 #: The headers of a shared library: ELF (Linux), Mach-O (macOS, 64-bit and universal), PE (Windows).
 _LIBRARY_MAGIC = (b"\x7fELF", b"\xcf\xfa\xed\xfe", b"\xca\xfe\xba\xbe", b"MZ")
+#: The folders the system's loader searches last (ld.so(8): its default path, Debian's multiarch folders).
+SYSTEM_LIBRARY_FOLDERS = ("/lib", "/usr/lib", "/lib64", "/usr/lib64", "/usr/local/lib", "/lib/x86_64-linux-gnu",
+                          "/usr/lib/x86_64-linux-gnu", "/lib/aarch64-linux-gnu",
+                          "/usr/lib/aarch64-linux-gnu")  # fmt: skip
 
 
-def check_library(library: str, folder: str | None = None) -> None:
-    """Refuse (LabError, before any instrument is opened) a visa_library that is not what it says it is.
+def check_library(library: str, folder: str | None = None) -> str:
+    """Refuse (LabError, before any instrument is opened) a visa_library that is not what it says it is; return the
+    library to hand pyvisa.
 
     A pyvisa-sim file (`FILE.yaml@sim`) must be a regular .yaml file; a library path must be a
     regular file that is a shared library (its header) exporting the VISA functions (their names
     in its symbol table), checked by reading it, never by loading it (loading runs its code). A
-    relative path starts at `folder` (lab.yaml's). A bare library name without a folder
-    (``libvisa.so.7``) is left to the system's loader.
+    relative path starts at `folder` (lab.yaml's). A bare library name (``libvisa.so.7``, or a
+    short one such as ``visa``) is looked up where the system's loader would find it
+    (`find_library_file`) and checked the same way; what is returned for it is the file found, so
+    that the library loaded is the one checked. Everything else is returned as given.
     """
     from ..base.errors import LabError
     from ..base.paths import resolve_in_file
 
     if library in ("", "@py", "@ivi", "@sim"):
-        return
+        return library
     base = folder or "."
     if library.endswith("@sim"):
         resolve_in_file(library[: -len("@sim")], base, "visa_library", "a pyvisa-sim definitions file (FILE.yaml@sim)",
                         LabError, suffixes=(".yaml", ".yml"))  # fmt: skip
-        return
+        return library
     if "@" in library:
         raise LabError("visa_library", library, f"has an unknown backend; must be {LIBRARY_ALLOWED}")
-    if "/" not in library and "\\" not in library:  # a bare name: the system's loader finds it
-        return
+    if "/" not in library and "\\" not in library:  # a bare name: where the system's loader finds it
+        if not _BARE_NAME.fullmatch(library):
+            raise LabError("visa_library", library, f"is not a library name; must be {LIBRARY_ALLOWED}")
+        found = find_library_file(library)
+        if found is None:
+            raise LabError("visa_library", library, "no shared library of that name where the system's loader "
+                           "looks (LD_LIBRARY_PATH, ldconfig's cache, /lib, /usr/lib, ...); give its path")  # fmt: skip
+        if not _is_visa_library(found):
+            raise LabError("visa_library", library, f"{found} (where the loader finds it) is not a VISA library (a "
+                           "shared library exporting viOpenDefaultRM); it was not loaded")  # fmt: skip
+        return str(found)
     path = resolve_in_file(library, base, "visa_library", "a VISA library file", LabError)
     if not _is_visa_library(path):
         raise LabError("visa_library", library, f"{path} is not a VISA library (a shared library exporting "
                        "viOpenDefaultRM); it was not loaded")  # fmt: skip
+    return library
+
+
+#: A bare library name: letters, digits and . _ + - (no path, no spaces).
+_BARE_NAME = re.compile(r"[A-Za-z0-9_+-][A-Za-z0-9_.+-]*")
+
+
+def find_library_file(name: str) -> Path | None:
+    """The regular file the system's loader would open for the bare library name `name`, found without loading
+    anything: in the folders of LD_LIBRARY_PATH, then ldconfig's cache (`ldconfig -p`), then the system folders
+    (`SYSTEM_LIBRARY_FOLDERS`); a short name (``visa``) is first made a file name by ctypes.util.find_library.
+    None when there is none."""
+    import ctypes.util
+    import os
+
+    names = [name]
+    if ".so" not in name and not name.endswith((".dylib", ".dll")):
+        short = ctypes.util.find_library(name)  # a short name: libNAME.so.N from ldconfig's cache (or gcc, ld)
+        names = [short] if short else []
+    for candidate in names:
+        folders = [f for f in os.environ.get("LD_LIBRARY_PATH", "").split(os.pathsep) if f]
+        for folder in folders:
+            if (Path(folder) / candidate).is_file():
+                return (Path(folder) / candidate).resolve()
+        cached = _ldconfig_cache().get(candidate)
+        if cached is not None and Path(cached).is_file():
+            return Path(cached).resolve()
+        for folder in SYSTEM_LIBRARY_FOLDERS:
+            if (Path(folder) / candidate).is_file():
+                return (Path(folder) / candidate).resolve()
+    return None
+
+
+def _ldconfig_cache() -> dict[str, str]:
+    """ldconfig's cache of library names and their files (`ldconfig -p`), {} where there is no ldconfig."""
+    import shutil
+    import subprocess
+
+    program = shutil.which("ldconfig") or next((p for p in ("/sbin/ldconfig", "/usr/sbin/ldconfig")
+                                                if Path(p).is_file()), None)  # fmt: skip
+    if program is None:
+        return {}
+    try:
+        listing = subprocess.run([program, "-p"], capture_output=True, text=True, timeout=10, check=False).stdout
+    except (OSError, subprocess.SubprocessError):
+        return {}
+    cache: dict[str, str] = {}
+    for line in listing.splitlines():
+        soname, arrow, path = line.strip().partition(" => ")
+        if arrow:
+            cache.setdefault(soname.split(" (", 1)[0], path.strip())
+    return cache
 
 
 def _is_visa_library(path: object) -> bool:

@@ -473,6 +473,13 @@ def test_paths_inside_files_stay_where_they_belong_and_wrong_files_are_not_quote
         "text-so": (f'visa_library: "{secret}"', ("visa_library", "is not a VISA library")),
         "folder-so": (f'visa_library: "{tmp_path / "sub"}"', ("visa_library", "is a folder")),
         "relative-so": ('visa_library: "./libvisa.so"', ("visa_library", "no such file")),
+        # A bare name is looked up where the system's loader would find it, and that file checked (never loaded).
+        "bare-unknown": ('visa_library: "evil"', ("visa_library = 'evil'", "no shared library of that name")),
+        "bare-libvisa": ('visa_library: "libvisanothere.so.7"', ("libvisanothere.so.7", "no shared library")),
+        "bare-libc": ('visa_library: "libc.so.6"', ("visa_library = 'libc.so.6'", "is not a VISA library",
+                                                    "not loaded")),
+        "short-libc": ('visa_library: "c"', ("visa_library = 'c'", "libc.so", "is not a VISA library")),
+        "bare-odd": ('visa_library: "lib visa; rm"', ("visa_library", "is not a library name")),
     }  # fmt: skip
     for name, (line, said) in labs.items():
         lab = write(tmp_path, f"lab-{name}.yaml", lab_text.replace('visa_library: ""', line))
@@ -517,6 +524,32 @@ def test_paths_inside_files_stay_where_they_belong_and_wrong_files_are_not_quote
     assert not leaked, f"quoted the content of a file that is not what was expected: {leaked}"
     assert not any("root:" in r["err"] for r in results)
     assert survivors(f) == before and not (f / "figs").exists() and not (tmp_path / "v.rrd").exists()
+
+
+def test_a_bare_visa_library_name_is_the_file_the_loader_finds_checked_and_that_file_is_used(tmp_path, monkeypatch):
+    """`visa_library: libfakevisa.so.1` found on LD_LIBRARY_PATH (a file with a shared library's header naming the
+    VISA functions: never loaded here) becomes that file's path, so the library loaded is the one checked; a node's
+    instrument_yaml is checked by the same rule."""
+    import yaml
+
+    from granchain_ros.base.errors import LabError
+    from granchain_ros.instruments.lab import generator_from_yaml, parse_lab
+    from granchain_ros.instruments.visa import VISA_SYMBOLS
+
+    folder = tmp_path / "vendor"
+    folder.mkdir()
+    fake = write(folder, "libfakevisa.so.1", b"\x7fELF" + b"\x00" * 60 + b"\x00".join(VISA_SYMBOLS) + b"\x00")
+    monkeypatch.setenv("LD_LIBRARY_PATH", f"/nonexistent:{folder}")
+    lab = yaml.safe_load((Path(__file__).resolve().parents[2] / "docs" / "lab.example.yaml").read_text())
+    lab["visa_library"] = "libfakevisa.so.1"
+    config = parse_lab(lab, str(tmp_path / "lab.yaml"))
+    assert config.function_generator.visa_library == str(fake.resolve()) == config.digitizer.visa_library
+    monkeypatch.setenv("LD_LIBRARY_PATH", "")
+    with pytest.raises(LabError, match="libfakevisa.so.1.*no shared library of that name"):
+        parse_lab(lab, str(tmp_path / "lab.yaml"))
+    section = yaml.safe_dump({**lab["function_generator"], "visa_library": "evil"})
+    with pytest.raises(LabError, match="visa_library = 'evil': no shared library"):
+        generator_from_yaml(section)
 
 
 def test_no_silent_success(corpus, tmp_path):
