@@ -145,6 +145,7 @@ class GranchainNode(Node):
         with self.handle:
             given = self.handle.get_parameters(Parameter)
         self._parameter_overrides.update(given)
+        self._given_parameters = dict(given)
         # use_sim_time: simulated time (/clock) unless the node is a time source; settable either way. In a private
         # graph nothing reads a node's clock (every message carries its simulated time), so no node follows /clock
         # unless told to: one /clock subscription fewer per node, each of which the executor would serve per block.
@@ -187,28 +188,45 @@ class GranchainNode(Node):
     def _unknown_parameters(self, parameters: type[NodeParameters]) -> None:
         """A parameter given (command line, params file) that this node does not have: a WARN naming the nearest one
         it has (rclpy would ignore it silently, so a typo in a params file changed nothing); with the parameter
-        `strict_parameters:=true` a ParameterError instead."""
+        `strict_parameters:=true` a ParameterError instead. (`granchain run`: nodes/graph.py, over the graph.)"""
         import difflib
 
         node = self.get_name()
-        strict = self._parameter_overrides.get(STRICT_PARAMETERS)
-        strict_value = strict.value if strict is not None else False
-        if not isinstance(strict_value, bool):
+        try:
+            strict = self.strict_parameters()
+        except ParameterError:
             Node.destroy_node(self)
-            raise ParameterError(f"{node}: {STRICT_PARAMETERS}", strict_value, "must be true or false")
-        declared = set(self._parameters) | {STRICT_PARAMETERS}
-        given = [n for n in self._parameter_overrides if not n.startswith("qos_overrides.")]
+            raise
         known = [spec.name for spec in parameters.table]
-        for name in sorted(n for n in given if n not in declared):
+        for name, value in sorted(self.unknown_parameters().items()):
             nearest = difflib.get_close_matches(name, known, n=1, cutoff=0.0)
             hint = f"the nearest it has is {nearest[0]}" if nearest else "it has none"
-            if strict_value:
-                value = self._parameter_overrides[name].value
+            if strict:
                 Node.destroy_node(self)
                 raise ParameterError(f"{node}: {name}", value, f"is not a parameter of this node ({hint}); "
                                      f"{STRICT_PARAMETERS} is true")  # fmt: skip
             self.get_logger().warning(f"unknown parameter {name} is ignored ({hint}); "
                                       f"-p {STRICT_PARAMETERS}:=true refuses it instead")  # fmt: skip
+
+    def given_parameters(self) -> dict[str, Any]:
+        """The parameters given on the command line or in a params file (not those of the code), name: value."""
+        return {n: p.value for n, p in self._given_parameters.items() if not n.startswith("qos_overrides.")}
+
+    def unknown_parameters(self) -> dict[str, Any]:
+        """The given parameters (`given_parameters`) this node has not declared, name: value."""
+        declared = set(self._parameters) | {STRICT_PARAMETERS}
+        return {n: v for n, v in self.given_parameters().items() if n not in declared}
+
+    def parameter_names(self) -> list[str]:
+        """The names of the node's own parameters (its table's)."""
+        return list(self._specs)
+
+    def strict_parameters(self) -> bool:
+        """Whether `strict_parameters:=true` was given (an unknown parameter then refused); not a bool: refused."""
+        value = self.given_parameters().get(STRICT_PARAMETERS, False)
+        if not isinstance(value, bool):
+            raise ParameterError(f"{self.get_name()}: {STRICT_PARAMETERS}", value, "must be true or false")
+        return value
 
     def _values(self, pending: Sequence[Parameter] = ()) -> dict[str, Any]:
         """Every declared parameter's value by name, `pending` ones as they would be; overrides or defaults

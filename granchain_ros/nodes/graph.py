@@ -21,6 +21,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -31,7 +32,15 @@ from rclpy.parameter import Parameter
 from ..instruments.lab import LabConfig
 from ..io.records import INSTRUMENTS_METADATA
 from ..physics.scene import Scene
-from .common import DIAGNOSTICS_TOPIC, PRIVATE_NODE_OPTIONS, ManagedNode, reader_qos, unheard
+from .common import (
+    DIAGNOSTICS_TOPIC,
+    PRIVATE_NODE_OPTIONS,
+    STRICT_PARAMETERS,
+    GranchainNode,
+    ManagedNode,
+    reader_qos,
+    unheard,
+)
 from .convert import from_field, seconds
 from .function_generator import FunctionGeneratorNode
 from .rig import Expected, RigNode, SourceRig, recorder_node, source_rig, spectrum_node, twin_node, visualiser_node
@@ -268,6 +277,7 @@ class _Run:
         self.add(spectrum_node(scene, self.expected))
         if twin is not None:
             self.add(twin_node(twin))
+        unknown_parameters(list(self.nodes.values()))  # every node is there: what none of them has is said now
         started_ok = _drive(self.managed, ("configure", "activate"), self.collector.errors)
         generator = self.nodes.get("function_generator")
         if started_ok and self.foxglove_wait:
@@ -382,6 +392,38 @@ class _Run:
             twin_output_rms=twin.output_rms if twin is not None else None,
             twin_samples=twin.residual_count if twin is not None else 0,
         )
+
+
+def unknown_parameters(nodes: Sequence[Node]) -> None:
+    """The ROS arguments of `granchain run` reach every node of its one process, so a parameter is unknown when no
+    node that got it has it (`-p bitz:=12`, a typo in a params file): one WARN line for each, naming the nearest
+    parameter of the nodes that got it (`the nearest is vibrometer's bits`); with `strict_parameters:=true` a
+    ParameterError instead. A node executable checks its own (`GranchainNode._unknown_parameters`)."""
+    import difflib
+
+    from rclpy.logging import get_logger
+
+    from ..base.errors import ParameterError
+
+    checked = [n for n in nodes if isinstance(n, GranchainNode)]
+    strict = any([node.strict_parameters() for node in checked])  # (each node's value checked)
+    unknown: dict[str, tuple[Any, list[GranchainNode]]] = {}
+    taken: set[str] = set()
+    for node in checked:
+        missing = node.unknown_parameters()
+        taken.update(n for n in node.given_parameters() if n not in missing)
+        for name, value in missing.items():
+            unknown.setdefault(name, (value, []))[1].append(node)
+    for name in sorted(set(unknown) - taken):
+        value, got = unknown[name]
+        owners = {spec: node.get_name() for node in reversed(got) for spec in node.parameter_names()}
+        nearest = difflib.get_close_matches(name, list(owners), n=1, cutoff=0.0)
+        hint = f"the nearest is {owners[nearest[0]]}'s {nearest[0]}" if nearest else "they have none"
+        if strict:
+            raise ParameterError(name, value, f"is not a parameter of any node of the graph ({hint}); "
+                                 f"{STRICT_PARAMETERS} is true")  # fmt: skip
+        get_logger("run").warning(f"unknown parameter {name} is ignored: no node of the graph has it ({hint}); "
+                                  f"-p {STRICT_PARAMETERS}:=true refuses it instead")  # fmt: skip
 
 
 def _phases(marks: dict[str, float], end: float) -> dict[str, float]:

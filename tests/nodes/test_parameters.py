@@ -237,3 +237,30 @@ def test_the_vibrometer_backend_and_the_generator_capability(context) -> None:  
         assert accepted, message
     finally:
         generator.destroy_node()
+
+
+def test_granchain_run_warns_of_a_parameter_no_node_of_the_graph_has_and_strict_refuses_it(
+    tmp_path: Path, capfd: pytest.CaptureFixture
+) -> None:
+    """In `granchain run` every node gets every -p: `bitz` (no node has it) is one WARN naming vibrometer's bits,
+    `frequency` (the function generator's) is taken and not reported, a params file's typo for one node is named
+    too; strict_parameters:=true makes it a parameter error (exit 2, one line) before the drive is fired."""
+    from granchain_ros.cli import main
+
+    params = tmp_path / "p.yaml"
+    params.write_text("vibrometer:\n  ros__parameters:\n    nois_floor: 0.001\n")
+    base = ["run", "paper-3", "--duration", "10e-6", "--"]
+    assert main([*base, "--ros-args", "-p", "bitz:=12", "-p", "frequency:=73000.0", "--params-file", str(params)]) == 0
+    err = capfd.readouterr().err
+    warned = [line for line in err.splitlines() if "[WARN]" in line]
+    assert len(warned) == 2, err
+    assert (
+        "unknown parameter bitz is ignored: no node of the graph has it (the nearest is vibrometer's bits)"
+        in (warned[0])
+    )
+    assert "unknown parameter nois_floor is ignored" in warned[1] and "vibrometer's noise_floor" in warned[1]
+    assert "strict_parameters:=true" in warned[0]
+    assert main([*base, "--ros-args", "-p", "bitz:=12", "-p", "strict_parameters:=true"]) == 2
+    err = capfd.readouterr().err.strip()
+    assert err == ("granchain: parameter error: bitz = 12: is not a parameter of any node of the graph (the nearest "
+                   "is vibrometer's bits); strict_parameters is true"), err  # fmt: skip
