@@ -114,7 +114,8 @@ def parse_sweep(data: Any, path: str = "") -> Sweep:
             raise SweepError(key, data[key], "unknown key; known keys: scene, grid, list, set, batch")
     if "scene" not in data:
         raise SweepError("scene", None, "must name the base scene (built-in name or YAML file)")
-    base = scene_source(_scene_path(data["scene"], path))
+    scene_path = _scene_path(data["scene"], path)
+    base = _anchored(scene_source(scene_path), scene_path)
     fixed = data.get("set") or {}
     if not isinstance(fixed, dict):
         raise SweepError("set", fixed, "must map scene keys to values")
@@ -142,7 +143,32 @@ def parse_sweep(data: Any, path: str = "") -> Sweep:
     batch = data.get("batch", 8)
     if isinstance(batch, bool) or not isinstance(batch, int) or not 1 <= batch <= 10_000:
         raise SweepError("batch", batch, "must be a whole number from 1 to 10000")
-    return Sweep(base=base, rows=[dict(r) for r in rows], keys=keys, batch=batch, path=path, fixed=dict(fixed))
+    here = Path(path).parent if path else Path.cwd()
+    rows, fixed = [_measured_in(dict(r), here) for r in rows], _measured_in(dict(fixed), here)
+    return Sweep(base=base, rows=rows, keys=keys, batch=batch, path=path, fixed=fixed)
+
+
+#: The scene key of a measured drive's record (a path: relative to the file that names it).
+MEASURED_KEY = "horn.drive.measured"
+
+
+def _anchored(base: dict[str, Any], scene_path: str) -> dict[str, Any]:
+    """The base scene's keys with a relative `horn.drive.measured` made absolute from the scene file's folder (as
+    load_scene reads it): the rows' scenes are built elsewhere (`scene_for_row`, in the workers)."""
+    drive = (base.get("horn") or {}).get("drive") if isinstance(base.get("horn"), dict) else None
+    if not isinstance(drive, dict) or not isinstance(drive.get("measured"), str) or not drive["measured"].strip():
+        return base
+    anchored = copy.deepcopy(base)
+    anchored["horn"]["drive"]["measured"] = str(Path(scene_path).parent / Path(drive["measured"]).expanduser())
+    return anchored
+
+
+def _measured_in(row: dict[str, Any], folder: Path) -> dict[str, Any]:
+    """A row (or set) whose `horn.drive.measured` is a relative path: made absolute from the sweep file's folder."""
+    value = row.get(MEASURED_KEY)
+    if isinstance(value, str) and value.strip() and not Path(value).expanduser().is_absolute():
+        row[MEASURED_KEY] = str(folder / Path(value).expanduser())
+    return row
 
 
 def _scene_path(name: Any, path: str) -> str:
@@ -184,12 +210,27 @@ def row_id(overrides: dict[str, Any]) -> str:
     return hashlib.sha1(text.encode()).hexdigest()[:16]  # noqa: S324 - an id, not security
 
 
-def scene_for_row(base: dict[str, Any], overrides: dict[str, Any]) -> Scene:
-    """The checked scene of one row: the base scene's keys with the row's overrides."""
+def scene_for_row(base: dict[str, Any], overrides: dict[str, Any], records: dict | None = None) -> Scene:
+    """The checked scene of one row: the base scene's keys with the row's overrides.
+
+    A measured drive (`horn.drive.measured`) is read and checked against the row's duration and
+    step (`io.records.with_measured_drive`; a record that cannot drive the row is a FileError):
+    once per record and sensitivity when `records` (a dict the caller keeps) is given, so the
+    rows of a task share one read of it.
+    """
     data = copy.deepcopy(base)
     for key, value in overrides.items():
         set_dotted(data, key, value)
-    return scene_from_dict(data)
+    scene = scene_from_dict(data)
+    if scene.measured is None:
+        return scene
+    from ..io.records import with_measured_drive
+
+    if records is None:
+        return with_measured_drive(scene)
+    if scene.measured not in records:
+        records[scene.measured] = with_measured_drive(scene).sampled_drive
+    return scene.with_samples(records[scene.measured])
 
 
 # -- one task ---------------------------------------------------------------------------------
@@ -221,15 +262,16 @@ def run_rows(
     numba.set_num_threads(max(1, min(numba_threads, numba.config.NUMBA_NUM_THREADS)))
     out: dict[str, dict] = {}
     batch: list[tuple[str, dict, Scene, Solver]] = []
+    records: dict = {}  # a measured drive's samples, read once for the task's rows
     for rid, overrides in rows:
         try:
-            scene = scene_for_row(base, overrides)
+            scene = scene_for_row(base, overrides, records)
             solver = (solvers or {}).get(rid) or scene.default_solver
             if solver.method == "auto":
                 solver = resolve_auto([scene])[0]
             check_step(scene, solver)
-        except SceneError as exc:
-            out[rid] = _row(rid, overrides, "failed", f"scene error: {exc}")
+        except (SceneError, FileError) as exc:
+            out[rid] = _row(rid, overrides, "failed", exc.line())
             continue
         if solver.method == "verlet":
             batch.append((rid, overrides, scene, solver))
@@ -442,12 +484,12 @@ def _tasks(sweep: Sweep, todo: list[tuple[str, dict]], results: dict[str, dict],
            workers: int | None) -> tuple[list, list[list], int, dict[str, Solver]]:  # fmt: skip
     """(rows to run, their chunks (one task each), workers, the solvers `auto` resolves to). Rows that fail the scene
     checks are recorded in `results` here; the tasks that run at the same time must fit the memory budget."""
-    runnable, auto, scenes = [], {}, {}
+    runnable, auto, scenes, records = [], {}, {}, {}
     for rid, overrides in todo:
         try:
-            scene = scene_for_row(sweep.base, overrides)
-        except SceneError as exc:
-            results[rid] = _row(rid, overrides, "failed", f"scene error: {exc}")
+            scene = scene_for_row(sweep.base, overrides, records)
+        except (SceneError, FileError) as exc:  # (a measured drive that cannot drive the row: a file error)
+            results[rid] = _row(rid, overrides, "failed", exc.line())
             continue
         runnable.append((rid, overrides))
         scenes[rid] = scene

@@ -175,3 +175,44 @@ def test_auto_solver_rows_calibrate_once_per_physics_and_record_the_method_used(
     assert len(calls) == 2 and sorted(a for a, _, _ in calls) == [1.0e-6, 1.4e-6]  # one per amplitude
     rows = read_results(out)
     assert {r["solver"] for r in rows} == {"rk4"} and {r["solver_setting"] for r in rows} == {2.5e-9}
+
+
+def test_a_sweep_over_a_measured_drive_scene_runs_each_cell_as_simulate_does(tmp_path: Path) -> None:
+    """A grid around a measured-drive scene (the record: the paper-3 horn's tip velocity at 10 MHz, a CSV beside the
+    scene file): each cell, run by the batch kernel in a Dask worker, has the metrics simulate gives that cell in this
+    process, exactly (the same tip from the same samples, the same steps); a duration the record does not cover is a
+    failed row naming the record, the other rows run."""
+    from granchain_ros.io.records import with_measured_drive
+
+    t = np.arange(560) / 10.0e6  # 56 us: covers a 50 us cell, not a 60 us one
+    tip = load_scene("paper-3").horn().tip_motion(t)[1]
+    np.savetxt(tmp_path / "session.csv", np.column_stack([t, tip, np.zeros_like(t)]), delimiter=",",
+               header="time [s],input [m/s],output [m/s]", comments="")  # fmt: skip
+    data = yaml.safe_load(load_scene("paper-3").to_yaml())
+    data["effects"] = [e for e in data["effects"] if e != "horn_resonance"]
+    data["horn"].pop("q_factor", None)
+    data["horn"].pop("resonance_frequency", None)
+    data["horn"]["drive"] = {"measured": "session.csv", "frequency": 73.0e3}
+    (tmp_path / "measured.yaml").write_text(yaml.safe_dump(data))
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text("scene: measured.yaml\ngrid: {damping: [0.2, 0.5], duration: [50.0e-6, 60.0e-6]}\n")
+    out = tmp_path / "results.parquet"
+    report = run_sweep(parse_sweep(yaml.safe_load(sweep.read_text()), str(sweep)), out, workers=1)
+    rows = read_results(out)
+    assert (report.ran, report.failed) == (4, 2), [r["error"] for r in rows]
+    for row in rows:
+        if row["duration"] == 60.0e-6:
+            assert (
+                row["status"] == "failed" and row["error"].startswith("file error: ") and "session.csv" in row["error"]
+            )
+            assert "less than the scene's duration" in row["error"]
+            continue
+        assert row["status"] == "ok" and row["solver"] == "verlet batch", row
+        cell = load_scene(str(tmp_path / "measured.yaml"), {"damping": row["damping"], "duration": row["duration"]})
+        cell = with_measured_drive(cell)
+        r = simulate(cell)
+        direct = run_metrics(cell, cell.output_rate, r.horn_v, r.v[:, 0], r.output)
+        for key in ("peak_input_velocity", "peak_first_velocity", "peak_output_velocity", "tip_amplitude",
+                    "lowest_line", "locking_order", "impulse_count"):  # fmt: skip
+            assert row[key] == direct[key], (key, row[key], direct[key])
+        assert row["peak_input_velocity"] == pytest.approx(np.max(np.abs(tip[:500])), rel=0.02)  # the record drives it
