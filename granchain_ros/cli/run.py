@@ -148,10 +148,15 @@ def _checked(args: argparse.Namespace) -> int | tuple:
     if args.duration is not None:
         scene_overrides["duration"] = args.duration
     scene = load_scene(args.scene, scene_overrides)
-    if scene.measured is not None:
-        raise SceneError("horn.drive.measured", scene.measured.path, "granchain run drives its chain through the horn "
-                         "node's model burst; run a measured drive with granchain simulate, or play the record with "
-                         "--source file:RECORD and drive a twin with it (--twin SCENE)")  # fmt: skip
+    if scene.measured is not None:  # the horn node publishes the record as the tip (read and checked here first)
+        from ..io.records import with_measured_drive
+
+        if args.source or args.instruments:
+            flag = "--source" if args.source else "--instruments"
+            raise OptionError(flag, args.source and ":".join(args.source) or args.instruments, "replaces the simulated "
+                              f"rig that a measured drive (horn.drive.measured of {scene.name}) drives; give a scene "
+                              "with the model drive")  # fmt: skip
+        scene = with_measured_drive(scene)
     lab = None
     if args.instruments:
         from ..instruments.lab import load_lab

@@ -14,6 +14,12 @@ Two ways to hand on the drive (`publish`):
 Either way it starts once it has heard the function generator (transient-local topic), so a
 burst scheduled at t = 0 is never missed, and a burst whose start the chain has already passed
 is reported as late.
+
+A measured drive (`measured`: a record, export or session, whose input channel is the tip's
+velocity; a scene's `horn.drive.measured` in `granchain run`): the tip *is* that record, sampled
+at every step from its first sample at t = 0 (`physics.measured.SampledDrive.tip_steps`, the
+numbers `simulate` feeds its chain with), published as samples; the first burst only triggers it
+(later ones are reported and not used), and it ends where the record ends (or at `duration`).
 """
 
 from __future__ import annotations
@@ -25,11 +31,13 @@ import numpy as np
 from granchain_msgs.msg import DriveSchedule, TipMotion, ToneBurst
 from rosgraph_msgs.msg import Clock
 
+from ..base.errors import FileError, InputError
 from ..physics.drive import SCHEDULE_COLUMNS, HornDrive
 from ..physics.drive import ToneBurst as Burst
+from ..physics.measured import SampledDrive, evaluable_steps
 from ..physics.scene import EFFECT_DEFAULTS
 from ..physics.simulate import BLOCK_STEPS, tip_motion_block
-from .common import CLOCK_TOPIC, OK, WARN, GranchainNode, clock_qos, latched_qos, spin_node, stream_qos
+from .common import CLOCK_TOPIC, ERROR, OK, WARN, GranchainNode, clock_qos, latched_qos, spin_node, stream_qos
 from .convert import from_field, seconds, stamp, to_field
 from .function_generator import BURST_TOPIC
 from .parameters import Changes, NodeParameters, param
@@ -116,6 +124,17 @@ class HornParameters(NodeParameters):
     )
     lookahead_blocks: int = param(2, "with samples: blocks of simulated time the horn runs ahead of /clock", "", 1, 32)
     duration: float = param(0.0, "with samples: stop after this simulated time; 0: never", "s", 0.0, 10.0)
+    measured: str = param(
+        "",
+        "a record (export or session) whose input channel is the tip velocity: the tip is that record from t = 0, "
+        "published as samples, triggered by the first burst; empty: the model drive",
+        changes=Changes.UNTIL_RUN,
+        allowed="the path of a record with an input channel",
+    )
+    sensitivity: float = param(
+        0.0, "with measured: (m/s)/V of a record of volts (a WAV file); 0: it holds m/s", "(m/s)/V", 0.0, 1.0e6,
+        changes=Changes.UNTIL_RUN,
+    )  # fmt: skip
 
 
 PARAMETERS = HornParameters.table
@@ -128,6 +147,7 @@ class HornNode(GranchainNode):
         super().__init__("horn", **kwargs)
         self.params = self.declare_params(HornParameters)
         self._drive: HornDrive | None = None
+        self._measured: SampledDrive | None = None  # a measured drive (`measured`), read when the run starts
         self._index = 0  # next tip-motion block (samples)
         self._schedules = 0  # drive descriptions published (description)
         self._sim_time = 0.0
@@ -139,10 +159,12 @@ class HornNode(GranchainNode):
 
     @property
     def described(self) -> bool:
-        """Whether the drive goes out as a description (else as sampled tip motion)."""
-        return self.params.publish == "description"
+        """Whether the drive goes out as a description (else as sampled tip motion; always for a measured drive)."""
+        return self.params.publish == "description" and not self.params.measured
 
     def _start_drive(self) -> HornDrive:
+        if self.params.measured:
+            self._measured = _read_measured(self.params.measured, self.params.sensitivity or None)
         self.begin_run()
         # The publisher of the chosen stream only, created when the run starts (`publish` is fixed from then on).
         if self.described:
@@ -159,7 +181,20 @@ class HornNode(GranchainNode):
 
     def _on_burst(self, msg: ToneBurst) -> None:
         if self._drive is None:
-            self._drive = self._start_drive()
+            try:
+                self._drive = self._start_drive()
+            except InputError as exc:  # a record that cannot be read: said, and nothing is driven
+                self.report(ERROR, f"measured drive: {exc}")
+                return
+        elif self._measured is not None:
+            self.report(WARN, f"burst {msg.burst_index} ignored: the drive is the measured record "
+                        f"{self.params.measured}")  # fmt: skip
+            return
+        if self._measured is not None:
+            self.report(OK, f"driving: the measured record {self.params.measured} from t = 0 "
+                        f"({self._measured.samples} samples at {self._measured.sample_rate:g} Hz)")  # fmt: skip
+            self._produce()
+            return
         trigger = seconds(msg.header.stamp)
         # Late: the chain has gone past the trigger. Sampled, the tip motion already published is what it
         # gets; described, /clock (the chain's time after its last block) is the least it has reached.
@@ -203,13 +238,20 @@ class HornNode(GranchainNode):
         dt, steps = self.params.time_step, self.params.block_steps
         duration = self.params.duration
         last_step = math.ceil(duration / dt - 1e-9) if duration > 0 else None
+        if self._measured is not None:  # the record determines the tip at steps 0 .. covered
+            covered = evaluable_steps(self._measured.samples, self._measured.sample_rate, dt) - 1
+            last_step = covered if last_step is None else min(last_step, covered)
         horizon = self._sim_time + self.params.lookahead_blocks * steps * dt
         while self._produced_until() <= horizon:
             if last_step is not None and self._index * steps >= last_step:
                 if self.health[1] != "done":
                     self.report(OK, "done", blocks=self._index)
                 return
-            first, u, v = tip_motion_block(self._drive.tip_motion, dt, self._index, steps)
+            if self._measured is not None:  # block k: steps kB+1 .. (k+1)B (block 0 from step 0), none past the last
+                first = self._index * steps + (self._index > 0)
+                u, v = self._measured.tip_steps(dt, first, min((self._index + 1) * steps, last_step) - first + 1)
+            else:
+                first, u, v = tip_motion_block(self._drive.tip_motion, dt, self._index, steps)
             msg = TipMotion(
                 sequence=self._index,
                 first_step=first,
@@ -221,6 +263,17 @@ class HornNode(GranchainNode):
             msg.header.frame_id = TIP_FRAME
             self._tip_pub.publish(msg)
             self._index += 1
+
+
+def _read_measured(path: str, sensitivity: float | None) -> SampledDrive:
+    """The tip velocity of a record (its input channel), checked for non-finite samples; FileError naming it."""
+    from ..io.records import drive_of, read_record
+
+    samples = drive_of(read_record(path, sensitivity))
+    bad = ~np.isfinite(samples.velocity)
+    if bad.any():
+        raise FileError(f"{path}: the input channel has {int(bad.sum())} non-finite samples (NaN or Inf)")
+    return samples
 
 
 def main(args: list[str] | None = None) -> int:

@@ -67,6 +67,7 @@ def node_parameters(scene: Scene) -> dict[str, list[Parameter]]:
             Parameter("time_step", value=scene.time_grid().dt),
             Parameter("block_steps", value=BLOCK_STEPS),
             Parameter("duration", value=scene.duration),
+            *_measured_horn(scene),
         ],
         "chain": [Parameter("scene_yaml", value=scene.to_yaml())],
         "vibrometer": [  # an effect the scene does not list is the parameter's "off" (0, false)
@@ -83,6 +84,14 @@ def node_parameters(scene: Scene) -> dict[str, list[Parameter]]:
             Parameter("drive_frequency", value=scene.drive.frequency),
         ],
     }
+
+
+def _measured_horn(scene: Scene) -> list[Parameter]:
+    """The horn's parameters for a measured drive (horn.drive.measured): the tip is that record, as samples."""
+    if scene.measured is None:
+        return []
+    return [Parameter("publish", value="samples"), Parameter("measured", value=scene.measured.path),
+            Parameter("sensitivity", value=float(scene.measured.sensitivity or 0.0))]  # fmt: skip
 
 
 @dataclass

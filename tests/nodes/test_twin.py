@@ -324,13 +324,6 @@ def test_drive_gain_needs_a_session_recorded_with_instruments(tmp_path, capsys):
     assert "--instruments" in one_line_error(capsys)
 
 
-def test_run_refuses_a_measured_drive_scene_with_one_line(tmp_path, capsys):
-    t = np.arange(600) / RATE
-    record = write_csv(tmp_path / "session.csv", t, np.sin(2 * np.pi * 73e3 * t), np.zeros_like(t))
-    assert main(["run", str(_scene_file(tmp_path, record))]) == 2
-    assert "--twin" in one_line_error(capsys, "scene error")
-
-
 def test_calibrate_recovers_the_wall_modulus_of_a_simulated_session_on_dask_with_a_report(tmp_path, capsys):
     """A session synthesised with `simulate` (resonant horn, 150 us) from a known wall modulus and damping, 1 mm/s
     noise on both channels; the grid on two local Dask workers; the report's figures."""
