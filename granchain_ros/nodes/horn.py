@@ -29,9 +29,10 @@ from typing import Any
 
 import numpy as np
 from granchain_msgs.msg import DriveSchedule, TipMotion, ToneBurst
+from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 
-from ..base.errors import FileError, InputError
+from ..base.errors import FileError, InputError, ParameterError
 from ..physics.drive import SCHEDULE_COLUMNS, HornDrive
 from ..physics.drive import ToneBurst as Burst
 from ..physics.measured import SampledDrive, evaluable_steps
@@ -147,7 +148,15 @@ class HornNode(GranchainNode):
         super().__init__("horn", **kwargs)
         self.params = self.declare_params(HornParameters)
         self._drive: HornDrive | None = None
-        self._measured: SampledDrive | None = None  # a measured drive (`measured`), read when the run starts
+        self._measured: SampledDrive | None = None  # a measured drive (`measured`): used once the run starts
+        self._read: tuple[tuple[str, float], SampledDrive] | None = None  # the record read: (path, sensitivity)
+        if self.params.measured:  # read at start: a record that cannot drive is refused (the executable: exit 2)
+            try:
+                self._read_record()
+            except InputError as exc:
+                name, given = self.get_name(), self.params.measured
+                Node.destroy_node(self)  # (as for a refused parameter: nothing of the node is left to tear down)
+                raise ParameterError(f"{name}: measured", given, str(exc)) from None
         self._index = 0  # next tip-motion block (samples)
         self._schedules = 0  # drive descriptions published (description)
         self._sim_time = 0.0
@@ -162,9 +171,16 @@ class HornNode(GranchainNode):
         """Whether the drive goes out as a description (else as sampled tip motion; always for a measured drive)."""
         return self.params.publish == "description" and not self.params.measured
 
+    def _read_record(self) -> SampledDrive:
+        """The record of `measured` (read again only when `measured` or `sensitivity` changed since)."""
+        given = (self.params.measured, self.params.sensitivity)
+        if self._read is None or self._read[0] != given:
+            self._read = (given, _read_measured(given[0], given[1] or None))
+        return self._read[1]
+
     def _start_drive(self) -> HornDrive:
         if self.params.measured:
-            self._measured = _read_measured(self.params.measured, self.params.sensitivity or None)
+            self._measured = self._read_record()
         self.begin_run()
         # The publisher of the chosen stream only, created when the run starts (`publish` is fixed from then on).
         if self.described:

@@ -518,6 +518,7 @@ def test_paths_inside_files_stay_where_they_belong_and_wrong_files_are_not_quote
                       f"horn: {{material: chrome_steel, drive: {{measured: '{record}', frequency: 73.0e3}}}}\n"
                       "wall: {material: acrylic}\nduration: 100.0e-6\n")  # fmt: skip
         cases.append(case("simulate", scene, expect=Path(record).name))
+        cases.append(case("run", scene, "--out", keep, expect=Path(record).name))  # run reads it as simulate does
     results = run_batch(cases, tmp_path)
     check(cases, results)
     leaked = [" ".join(c["argv"]) for c, r in zip(cases, results, strict=True) if SECRET[:10] in r["err"] + r["out"]]
@@ -596,6 +597,9 @@ def _node(name: str, *ros_args: str) -> subprocess.Popen:
 def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(corpus, tmp_path):
     session = corpus / "session.mcap"
     cut = write(tmp_path, "cut.mcap", session.read_bytes()[:100])
+    output_only = write(
+        tmp_path, "output-only.csv", "time [s],output [m/s]\n" + "".join(f"{k}e-7,0\n" for k in range(99))
+    )
     refused = {
         ("granchain-function-generator", "-p", "frequency:=-73000.0"): "frequency = -73000.0",
         ("granchain-function-generator", "-p", "frequency:=abc"): "frequency = 'abc'",
@@ -618,6 +622,8 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
         ): "vibrometer: nosuchparam = 3: is not a parameter of this node",
         ("granchain-horn", "-p", "duraton:=1.0", "-p", "strict_parameters:=true"): "the nearest it has is duration",
         ("granchain-horn", "-p", "strict_parameters:=3"): "strict_parameters = 3: must be true or false",
+        ("granchain-horn", "-p", f"measured:={tmp_path / 'missing.csv'}"): "horn: measured = ",
+        ("granchain-horn", "-p", f"measured:={output_only}"): "has no input channel",
     }
     valid = [("granchain-function-generator", "-p", "frequency:=73000"), ("granchain-horn", "-p", "duration:=1"),
              ("granchain-spectrum", "-p", "window:=1")]  # fmt: skip
