@@ -628,24 +628,30 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
     valid = [("granchain-function-generator", "-p", "frequency:=73000"), ("granchain-horn", "-p", "duration:=1"),
              ("granchain-spectrum", "-p", "window:=1")]  # fmt: skip
     started = {args: _node(*args) for args in [*refused, *valid]}
-    problems = []
-    for args, said in refused.items():
-        proc = started[args]
-        out, err = proc.communicate(timeout=SECONDS)
-        lines = err.splitlines()
-        if proc.returncode != 2 or len(lines) != 1 or not lines[0].startswith("granchain: ") or said not in err:
-            problems.append(f"{' '.join(args)}: exit {proc.returncode}: {err[-500:]!r} (wanted {said!r})")
-    time.sleep(3)  # the valid ones must still be running
-    for args in valid:
-        proc = started[args]
-        if proc.poll() is not None:
-            problems.append(f"{' '.join(args)} stopped: exit {proc.returncode}: {proc.stderr.read()[-500:]}")
-            continue
-        proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=SECONDS)
-        said = [line for line in err.splitlines() if line.startswith("granchain: ")]
-        if proc.returncode != 130 or "Traceback" in err or "error" in err.lower() or len(said) != 1:
-            problems.append(f"{' '.join(args)}: after Ctrl-C exit {proc.returncode}: {err[-500:]}")
+    try:
+        problems = []
+        for args, said in refused.items():
+            proc = started[args]
+            out, err = proc.communicate(timeout=SECONDS)
+            lines = err.splitlines()
+            if proc.returncode != 2 or len(lines) != 1 or not lines[0].startswith("granchain: ") or said not in err:
+                problems.append(f"{' '.join(args)}: exit {proc.returncode}: {err[-500:]!r} (wanted {said!r})")
+        time.sleep(3)  # the valid ones must still be running
+        for args in valid:
+            proc = started[args]
+            if proc.poll() is not None:
+                problems.append(f"{' '.join(args)} stopped: exit {proc.returncode}: {proc.stderr.read()[-500:]}")
+                continue
+            proc.send_signal(signal.SIGINT)
+            out, err = proc.communicate(timeout=SECONDS)
+            said = [line for line in err.splitlines() if line.startswith("granchain: ")]
+            if proc.returncode != 130 or "Traceback" in err or "error" in err.lower() or len(said) != 1:
+                problems.append(f"{' '.join(args)}: after Ctrl-C exit {proc.returncode}: {err[-500:]}")
+    finally:  # a failure above must not leave nodes running (they would answer the next tests' calls)
+        for proc in started.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
     assert not problems, "\n".join(problems)
 
 

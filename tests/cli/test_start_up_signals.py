@@ -123,23 +123,29 @@ def test_every_running_entry_point_exits_130_on_a_signal(tmp_path):
         started[name] = subprocess.Popen([str(bin_folder / name), *argv], stdout=subprocess.PIPE,
                                          stderr=subprocess.PIPE, text=True, env=env)  # fmt: skip
     problems = []
-    for k, (name, proc) in enumerate(started.items()):
-        first = proc.stderr.readline()  # the state: a node's first report, the run's first progress line
-        up = first.startswith("running paper-3 [") if name == "granchain" else first.startswith("[INFO]")
-        if not up:
-            problems.append(f"{name} did not come up: {first}{proc.stderr.read()[-500:] if proc.poll() else ''}")
-            proc.kill()
-            continue
-        sig = (signal.SIGINT, signal.SIGTERM)[k % 2]
-        proc.send_signal(sig)
-        out, err = proc.communicate(timeout=60)
-        said = [line for line in (first + err).splitlines() if line.startswith("granchain: ")]
-        if name == "granchain":  # the run: its summary says so (stdout), the rest of stderr is the progress bar
-            said = [line for line in out.splitlines() if "(interrupted)" in line]
-            others = [line for line in err.splitlines() if not line.startswith("running paper-3 [")]
-        else:
-            others = [] if said == [f"granchain: interrupted; {name} stopped cleanly"] else said
-        if proc.returncode != 130 or len(said) != 1 or others or "Traceback" in err:
-            problems.append(f"{name} after {sig.name}: exit {proc.returncode}: {out[-300:]} {err[-600:]}")
+    try:
+        for k, (name, proc) in enumerate(started.items()):
+            first = proc.stderr.readline()  # the state: a node's first report, the run's first progress line
+            up = first.startswith("running paper-3 [") if name == "granchain" else first.startswith("[INFO]")
+            if not up:
+                problems.append(f"{name} did not come up: {first}{proc.stderr.read()[-500:] if proc.poll() else ''}")
+                proc.kill()
+                continue
+            sig = (signal.SIGINT, signal.SIGTERM)[k % 2]
+            proc.send_signal(sig)
+            out, err = proc.communicate(timeout=60)
+            said = [line for line in (first + err).splitlines() if line.startswith("granchain: ")]
+            if name == "granchain":  # the run: its summary says so (stdout), the rest of stderr is the progress bar
+                said = [line for line in out.splitlines() if "(interrupted)" in line]
+                others = [line for line in err.splitlines() if not line.startswith("running paper-3 [")]
+            else:
+                others = [] if said == [f"granchain: interrupted; {name} stopped cleanly"] else said
+            if proc.returncode != 130 or len(said) != 1 or others or "Traceback" in err:
+                problems.append(f"{name} after {sig.name}: exit {proc.returncode}: {out[-300:]} {err[-600:]}")
+    finally:  # a failure above must not leave an entry point running
+        for proc in started.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
     assert not problems, "\n".join(problems)
     assert inspect_session(tmp_path / "r.mcap").complete  # the recorder's session, finished on the signal
