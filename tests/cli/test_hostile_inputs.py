@@ -628,25 +628,29 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
     valid = [("granchain-function-generator", "-p", "frequency:=73000"), ("granchain-horn", "-p", "duration:=1"),
              ("granchain-spectrum", "-p", "window:=1")]  # fmt: skip
     started = {args: _node(*args) for args in [*refused, *valid]}
+    # They all start at once: on a loaded 2-core machine their imports (about 2 s of CPU each) take 17 x that
+    # together (measured 28-31 s for 14 refusals and 3 nodes), so the bound is per batch, not per case.
+    batch_seconds = SECONDS * 4
     try:
         problems = []
         for args, said in refused.items():
             proc = started[args]
-            out, err = proc.communicate(timeout=SECONDS)
+            out, err = proc.communicate(timeout=batch_seconds)
             lines = err.splitlines()
             if proc.returncode != 2 or len(lines) != 1 or not lines[0].startswith("granchain: ") or said not in err:
                 problems.append(f"{' '.join(args)}: exit {proc.returncode}: {err[-500:]!r} (wanted {said!r})")
         time.sleep(3)  # the valid ones must still be running
-        for args in valid:
+        for k, args in enumerate(valid):
             proc = started[args]
             if proc.poll() is not None:
                 problems.append(f"{' '.join(args)} stopped: exit {proc.returncode}: {proc.stderr.read()[-500:]}")
                 continue
-            proc.send_signal(signal.SIGINT)
-            out, err = proc.communicate(timeout=SECONDS)
+            sig = (signal.SIGINT, signal.SIGTERM)[k % 2]  # the signal contract: either is exit 130 and one line
+            proc.send_signal(sig)
+            out, err = proc.communicate(timeout=batch_seconds)
             said = [line for line in err.splitlines() if line.startswith("granchain: ")]
             if proc.returncode != 130 or "Traceback" in err or "error" in err.lower() or len(said) != 1:
-                problems.append(f"{' '.join(args)}: after Ctrl-C exit {proc.returncode}: {err[-500:]}")
+                problems.append(f"{' '.join(args)}: after {sig.name} exit {proc.returncode}: {err[-500:]}")
     finally:  # a failure above must not leave nodes running (they would answer the next tests' calls)
         for proc in started.values():
             if proc.poll() is None:

@@ -85,10 +85,15 @@ def _entry_points() -> list[str]:
     return re.findall(r'"(granchain(?:-[a-z-]+)?) = granchain_ros\.', text)
 
 
+#: Entry points whose running process tests/cli/test_hostile_inputs.py signals already (and checks as below).
+SIGNALLED_ELSEWHERE = ("granchain-function-generator", "granchain-horn", "granchain-spectrum", "granchain-vibrometer")
+
+
 def test_every_running_entry_point_exits_130_on_a_signal(tmp_path):
     """The signal contract once an entry point is up (each node has made its first report, `granchain run` its
     first progress line): SIGINT and SIGTERM give exit 130 and one line, no traceback; a recording is kept whole.
-    Each node runs alone (discovery off), so none drives another."""
+    Each node runs alone (discovery off), so none drives another. Every console script of setup.py is signalled
+    here or in tests/cli/test_hostile_inputs.py (`SIGNALLED_ELSEWHERE`), each there with the same checks."""
     import os
     from pathlib import Path
 
@@ -118,7 +123,7 @@ def test_every_running_entry_point_exits_130_on_a_signal(tmp_path):
     names = _entry_points()
     assert len(names) == 11 and "granchain" in names, names
     started = {}
-    for name in names:
+    for name in [n for n in names if n not in SIGNALLED_ELSEWHERE]:
         argv = ["run", "paper-3", "--duration", "0.5"] if name == "granchain" else ["--ros-args", *given.get(name, [])]
         started[name] = subprocess.Popen([str(bin_folder / name), *argv], stdout=subprocess.PIPE,
                                          stderr=subprocess.PIPE, text=True, env=env)  # fmt: skip
