@@ -473,6 +473,13 @@ def test_paths_inside_files_stay_where_they_belong_and_wrong_files_are_not_quote
         "text-so": (f'visa_library: "{secret}"', ("visa_library", "is not a VISA library")),
         "folder-so": (f'visa_library: "{tmp_path / "sub"}"', ("visa_library", "is a folder")),
         "relative-so": ('visa_library: "./libvisa.so"', ("visa_library", "no such file")),
+        # A bare name is looked up where the system's loader would find it, and that file checked (never loaded).
+        "bare-unknown": ('visa_library: "evil"', ("visa_library = 'evil'", "no shared library of that name")),
+        "bare-libvisa": ('visa_library: "libvisanothere.so.7"', ("libvisanothere.so.7", "no shared library")),
+        "bare-libc": ('visa_library: "libc.so.6"', ("visa_library = 'libc.so.6'", "is not a VISA library",
+                                                    "not loaded")),
+        "short-libc": ('visa_library: "c"', ("visa_library = 'c'", "libc.so", "is not a VISA library")),
+        "bare-odd": ('visa_library: "lib visa; rm"', ("visa_library", "is not a library name")),
     }  # fmt: skip
     for name, (line, said) in labs.items():
         lab = write(tmp_path, f"lab-{name}.yaml", lab_text.replace('visa_library: ""', line))
@@ -511,12 +518,39 @@ def test_paths_inside_files_stay_where_they_belong_and_wrong_files_are_not_quote
                       f"horn: {{material: chrome_steel, drive: {{measured: '{record}', frequency: 73.0e3}}}}\n"
                       "wall: {material: acrylic}\nduration: 100.0e-6\n")  # fmt: skip
         cases.append(case("simulate", scene, expect=Path(record).name))
+        cases.append(case("run", scene, "--out", keep, expect=Path(record).name))  # run reads it as simulate does
     results = run_batch(cases, tmp_path)
     check(cases, results)
     leaked = [" ".join(c["argv"]) for c, r in zip(cases, results, strict=True) if SECRET[:10] in r["err"] + r["out"]]
     assert not leaked, f"quoted the content of a file that is not what was expected: {leaked}"
     assert not any("root:" in r["err"] for r in results)
     assert survivors(f) == before and not (f / "figs").exists() and not (tmp_path / "v.rrd").exists()
+
+
+def test_a_bare_visa_library_name_is_the_file_the_loader_finds_checked_and_that_file_is_used(tmp_path, monkeypatch):
+    """`visa_library: libfakevisa.so.1` found on LD_LIBRARY_PATH (a file with a shared library's header naming the
+    VISA functions: never loaded here) becomes that file's path, so the library loaded is the one checked; a node's
+    instrument_yaml is checked by the same rule."""
+    import yaml
+
+    from granchain_ros.base.errors import LabError
+    from granchain_ros.instruments.lab import generator_from_yaml, parse_lab
+    from granchain_ros.instruments.visa import VISA_SYMBOLS
+
+    folder = tmp_path / "vendor"
+    folder.mkdir()
+    fake = write(folder, "libfakevisa.so.1", b"\x7fELF" + b"\x00" * 60 + b"\x00".join(VISA_SYMBOLS) + b"\x00")
+    monkeypatch.setenv("LD_LIBRARY_PATH", f"/nonexistent:{folder}")
+    lab = yaml.safe_load((Path(__file__).resolve().parents[2] / "docs" / "lab.example.yaml").read_text())
+    lab["visa_library"] = "libfakevisa.so.1"
+    config = parse_lab(lab, str(tmp_path / "lab.yaml"))
+    assert config.function_generator.visa_library == str(fake.resolve()) == config.digitizer.visa_library
+    monkeypatch.setenv("LD_LIBRARY_PATH", "")
+    with pytest.raises(LabError, match="libfakevisa.so.1.*no shared library of that name"):
+        parse_lab(lab, str(tmp_path / "lab.yaml"))
+    section = yaml.safe_dump({**lab["function_generator"], "visa_library": "evil"})
+    with pytest.raises(LabError, match="visa_library = 'evil': no shared library"):
+        generator_from_yaml(section)
 
 
 def test_no_silent_success(corpus, tmp_path):
@@ -563,6 +597,9 @@ def _node(name: str, *ros_args: str) -> subprocess.Popen:
 def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(corpus, tmp_path):
     session = corpus / "session.mcap"
     cut = write(tmp_path, "cut.mcap", session.read_bytes()[:100])
+    output_only = write(
+        tmp_path, "output-only.csv", "time [s],output [m/s]\n" + "".join(f"{k}e-7,0\n" for k in range(99))
+    )
     refused = {
         ("granchain-function-generator", "-p", "frequency:=-73000.0"): "frequency = -73000.0",
         ("granchain-function-generator", "-p", "frequency:=abc"): "frequency = 'abc'",
@@ -585,27 +622,40 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
         ): "vibrometer: nosuchparam = 3: is not a parameter of this node",
         ("granchain-horn", "-p", "duraton:=1.0", "-p", "strict_parameters:=true"): "the nearest it has is duration",
         ("granchain-horn", "-p", "strict_parameters:=3"): "strict_parameters = 3: must be true or false",
+        ("granchain-horn", "-p", f"measured:={tmp_path / 'missing.csv'}"): "horn: measured = ",
+        ("granchain-horn", "-p", f"measured:={output_only}"): "has no input channel",
     }
     valid = [("granchain-function-generator", "-p", "frequency:=73000"), ("granchain-horn", "-p", "duration:=1"),
              ("granchain-spectrum", "-p", "window:=1")]  # fmt: skip
     started = {args: _node(*args) for args in [*refused, *valid]}
-    problems = []
-    for args, said in refused.items():
-        proc = started[args]
-        out, err = proc.communicate(timeout=SECONDS)
-        lines = err.splitlines()
-        if proc.returncode != 2 or len(lines) != 1 or not lines[0].startswith("granchain: ") or said not in err:
-            problems.append(f"{' '.join(args)}: exit {proc.returncode}: {err[-500:]!r} (wanted {said!r})")
-    time.sleep(3)  # the valid ones must still be running
-    for args in valid:
-        proc = started[args]
-        if proc.poll() is not None:
-            problems.append(f"{' '.join(args)} stopped: exit {proc.returncode}: {proc.stderr.read()[-500:]}")
-            continue
-        proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=SECONDS)
-        if proc.returncode != 0 or "Traceback" in err or "error" in err.lower():
-            problems.append(f"{' '.join(args)}: after Ctrl-C exit {proc.returncode}: {err[-500:]}")
+    # They all start at once: on a loaded 2-core machine their imports (about 2 s of CPU each) take 17 x that
+    # together (measured 28-31 s for 14 refusals and 3 nodes), so the bound is per batch, not per case.
+    batch_seconds = SECONDS * 4
+    try:
+        problems = []
+        for args, said in refused.items():
+            proc = started[args]
+            out, err = proc.communicate(timeout=batch_seconds)
+            lines = err.splitlines()
+            if proc.returncode != 2 or len(lines) != 1 or not lines[0].startswith("granchain: ") or said not in err:
+                problems.append(f"{' '.join(args)}: exit {proc.returncode}: {err[-500:]!r} (wanted {said!r})")
+        time.sleep(3)  # the valid ones must still be running
+        for k, args in enumerate(valid):
+            proc = started[args]
+            if proc.poll() is not None:
+                problems.append(f"{' '.join(args)} stopped: exit {proc.returncode}: {proc.stderr.read()[-500:]}")
+                continue
+            sig = (signal.SIGINT, signal.SIGTERM)[k % 2]  # the signal contract: either is exit 130 and one line
+            proc.send_signal(sig)
+            out, err = proc.communicate(timeout=batch_seconds)
+            said = [line for line in err.splitlines() if line.startswith("granchain: ")]
+            if proc.returncode != 130 or "Traceback" in err or "error" in err.lower() or len(said) != 1:
+                problems.append(f"{' '.join(args)}: after {sig.name} exit {proc.returncode}: {err[-500:]}")
+    finally:  # a failure above must not leave nodes running (they would answer the next tests' calls)
+        for proc in started.values():
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
     assert not problems, "\n".join(problems)
 
 
@@ -620,7 +670,9 @@ def test_an_unknown_node_parameter_is_a_warning_naming_the_nearest_one(tmp_path)
         out, err = proc.communicate(timeout=SECONDS)
     assert "[WARN]" in warned[0] and "unknown parameter bitz is ignored (the nearest it has is bits)" in warned[0]
     assert "unknown parameter nosuchparam is ignored" in warned[1] and "strict_parameters:=true" in warned[1]
-    assert proc.returncode == 0 and "Traceback" not in err  # the node is up (it has reported): a clean stop
+    # the node is up (it has reported): a clean stop, exit 130 and one line (the signal contract)
+    assert proc.returncode == 130 and "Traceback" not in err
+    assert err.splitlines()[-1] == "granchain: interrupted; granchain-vibrometer stopped cleanly", err
 
 
 def test_the_dask_dashboard_is_off_unless_asked_for_and_then_one_line_on_loopback(tmp_path):

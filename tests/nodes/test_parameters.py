@@ -35,8 +35,9 @@ GRAPH_NODES = {
 
 def node_entry(module: str, *ros_args: str) -> list[str]:
     """The command line of a node's entry point (as its console script runs it) with --ros-args."""
-    return [sys.executable, "-c", f"import sys; from granchain_ros.nodes.{module} import main; sys.exit(main())",
-            "--ros-args", *ros_args]  # fmt: skip
+    program = f"granchain-{module.replace('_', '-')}"
+    return [sys.executable, "-c", f"import sys; sys.argv[0] = {program!r}; from granchain_ros.nodes.{module} import "
+            "main; sys.exit(main())", "--ros-args", *ros_args]  # fmt: skip
 
 
 def test_docs_tables_are_the_declarations() -> None:
@@ -125,7 +126,9 @@ def test_an_integer_for_a_float_parameter_runs(module: str, argument: str, up: s
     finally:
         proc.send_signal(signal.SIGINT)
         _, rest = proc.communicate(timeout=30)
-    assert proc.returncode == 0 and "Traceback" not in rest, f"exit {proc.returncode}: {rest}"
+    # The signal contract: a running node stopped by SIGINT exits 130 with one line (its clean-up done).
+    assert proc.returncode == 130 and "Traceback" not in rest, f"exit {proc.returncode}: {rest}"
+    assert rest.splitlines()[-1] == f"granchain: interrupted; granchain-{module} stopped cleanly", rest
 
 
 def test_integers_for_floats_from_overrides_arguments_and_params_files(context, tmp_path: Path) -> None:  # noqa: ANN001
@@ -234,3 +237,30 @@ def test_the_vibrometer_backend_and_the_generator_capability(context) -> None:  
         assert accepted, message
     finally:
         generator.destroy_node()
+
+
+def test_granchain_run_warns_of_a_parameter_no_node_of_the_graph_has_and_strict_refuses_it(
+    tmp_path: Path, capfd: pytest.CaptureFixture
+) -> None:
+    """In `granchain run` every node gets every -p: `bitz` (no node has it) is one WARN naming vibrometer's bits,
+    `frequency` (the function generator's) is taken and not reported, a params file's typo for one node is named
+    too; strict_parameters:=true makes it a parameter error (exit 2, one line) before the drive is fired."""
+    from granchain_ros.cli import main
+
+    params = tmp_path / "p.yaml"
+    params.write_text("vibrometer:\n  ros__parameters:\n    nois_floor: 0.001\n")
+    base = ["run", "paper-3", "--duration", "10e-6", "--"]
+    assert main([*base, "--ros-args", "-p", "bitz:=12", "-p", "frequency:=73000.0", "--params-file", str(params)]) == 0
+    err = capfd.readouterr().err
+    warned = [line for line in err.splitlines() if "[WARN]" in line]
+    assert len(warned) == 2, err
+    assert (
+        "unknown parameter bitz is ignored: no node of the graph has it (the nearest is vibrometer's bits)"
+        in (warned[0])
+    )
+    assert "unknown parameter nois_floor is ignored" in warned[1] and "vibrometer's noise_floor" in warned[1]
+    assert "strict_parameters:=true" in warned[0]
+    assert main([*base, "--ros-args", "-p", "bitz:=12", "-p", "strict_parameters:=true"]) == 2
+    err = capfd.readouterr().err.strip()
+    assert err == ("granchain: parameter error: bitz = 12: is not a parameter of any node of the graph (the nearest "
+                   "is vibrometer's bits); strict_parameters is true"), err  # fmt: skip
