@@ -2,7 +2,8 @@
 
 `read_session_channels(session, topics)` reads a finished session (a file or a bag folder) into
 `SessionExport`: the waveform channels (`vibrometer/input/velocity`, `vibrometer/output/velocity`,
-and with `--topics` the twin's `twin/output/velocity` and `twin/residual`) on one time base (the
+and with `--topics` the twin's `twin/output/velocity`, `twin/residual` and, assimilating, `twin/innovation`
+and `twin/spread`) on one time base (the
 first channel's start and sample rate, each block placed by its stamp), in SI units; a block
 missing (its sequence number skipped) stays a run of NaN and a row of the gap table (channel,
 start [s], end [s], samples missing), never bridged. Asked for, the last spectrum (`spectrum`:
@@ -45,6 +46,8 @@ WAVEFORMS = {
     "output": "vibrometer/output/velocity",
     "twin_output": "twin/output/velocity",
     "residual": "twin/residual",
+    "innovation": "twin/innovation",  # the assimilating twin's (--assimilate): normalised, unit 1
+    "spread": "twin/spread",
 }
 EXTRAS = {"spectrum": "spectrum/output", "chain_state": "chain/state_decimated"}
 TOPICS = {**WAVEFORMS, **EXTRAS}

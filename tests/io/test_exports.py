@@ -169,7 +169,7 @@ def test_a_truncated_session_is_refused_in_one_line(recorded, tmp_path):
     ("args", "allowed"),
     [
         (["--format", "xlsx"], "csv, mat, h5, parquet"),
-        (["--topics", "velocity"], "input, output, twin_output, residual, spectrum, chain_state"),
+        (["--topics", "velocity"], "input, output, twin_output, residual, innovation, spread, spectrum, chain_state"),
         (["--format", "csv", "--topics", "spectrum"], "as h5 or mat"),
     ],
 )
