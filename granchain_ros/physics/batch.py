@@ -64,13 +64,13 @@ class BatchOutput:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, steps, every, schedules, sampled, rates, u0, v0,  # noqa: ANN001, ANN202
-               a0, known, plastic, holder, out_horn, out_first, out_last):  # noqa: ANN001  # fmt: skip
+def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u0,  # noqa: ANN001, ANN202
+               v0, a0, known, plastic, holder, out_horn, out_first, out_last):  # noqa: ANN001  # fmt: skip
     """Scene s alone: from its state at step first[s] to step steps[s]; the state arrays move in place."""
     n = spheres[s]
     u, v, a, force = u0[s, :n], v0[s, :n], a0[s, :n], np.zeros(n + 1)
     horn_u, horn_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
-    ks, d0s, lam_s, inv_m_s, h = k[s, : n + 1], d0[s, : n + 1], lam[s], inv_m[s], dt[s]
+    ks, d0s, lam_s, inv_m_s, h, h_predict = k[s, : n + 1], d0[s, : n + 1], lam[s], inv_m[s], dt[s], predict[s]
     plastic_s, holder_s = plastic[s, :, : n + 1], holder[s]
     schedule, tables, rate = schedules[s], sampled[s], rates[s]
     t0 = first[s] * h
@@ -95,8 +95,8 @@ def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, steps, every, 
         i = np.int64(0)  # not a literal 0, which would compile `verlet_steps` a second time for it
         while i < count:
             m = min(until_record, count - i)
-            verlet_steps(effects, u, v, a, force, horn_u, horn_v, i, i + m, ks, d0s, lam_s, inv_m_s, h, plastic_s,
-                         holder_s)  # fmt: skip
+            verlet_steps(effects, u, v, a, force, horn_u, horn_v, i, i + m, ks, d0s, lam_s, inv_m_s, h, h_predict,
+                         plastic_s, holder_s)  # fmt: skip
             i += m
             until_record -= m
             if until_record == 0:
@@ -110,8 +110,8 @@ def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, steps, every, 
 def batch_kernel(effects: int) -> Callable:
     """Compiled batch integrator for the effect set `effects` (`EffectSet.code`, a constant of the closure).
 
-    run(spheres, k, d0, lam, inv_m, dt, first, steps, every, schedules, sampled, rates, u, v, a, known, plastic,
-        holder, out_horn, out_first, out_last)
+    run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,
+        plastic, holder, out_horn, out_first, out_last)
     advances scene s of the batch from its state (u[s], v[s], a[s] (S, Nmax), plastic[s] (S, PLASTIC_ROWS,
     Nmax+1), at step first[s]; `known[s]`: a[s] is the state's own, else it is computed) to step steps[s],
     writing every every[s]-th step (and the first) into row s of the out_* arrays, the state arrays moved in
@@ -122,11 +122,11 @@ def batch_kernel(effects: int) -> Callable:
     """
 
     @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-    def run(spheres, k, d0, lam, inv_m, dt, first, steps, every, schedules, sampled, rates, u, v, a, known, plastic,  # noqa: ANN001, ANN202
-            holder, out_horn, out_first, out_last):  # noqa: ANN001  # fmt: skip
+    def run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,  # noqa: ANN001, ANN202
+            plastic, holder, out_horn, out_first, out_last):  # noqa: ANN001  # fmt: skip
         for s in prange(spheres.shape[0]):
-            _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, steps, every, schedules, sampled, rates, u, v,
-                       a, known, plastic, holder, out_horn, out_first, out_last)  # fmt: skip
+            _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled,
+                       rates, u, v, a, known, plastic, holder, out_horn, out_first, out_last)  # fmt: skip
 
     return run
 
@@ -165,7 +165,7 @@ def _run_group(effects: EffectSet, members: list[tuple[Scene, Solver, BatchState
     nmax = max(s.spheres for s in scenes)
     spheres = np.array([s.spheres for s in scenes], dtype=np.int64)
     k, d0 = np.zeros((count, nmax + 1)), np.zeros((count, nmax + 1))
-    lam, inv_m, dt = np.zeros(count), np.zeros(count), np.zeros(count)
+    lam, inv_m, dt, predict = np.zeros(count), np.zeros(count), np.zeros(count), np.zeros(count)
     steps = np.array([g.steps for g in grids], dtype=np.int64)
     every = np.array([g.every for g in grids], dtype=np.int64)
     schedules = np.zeros((count, 1, SCHEDULE_COLUMNS))
@@ -182,6 +182,7 @@ def _run_group(effects: EffectSet, members: list[tuple[Scene, Solver, BatchState
         chain = c.arrays()
         plastic[i, :, : n + 1], holder[i] = chain.plastic, chain.holder
         lam[i], inv_m[i], dt[i] = c.damping, 1.0 / c.mass, grids[i].dt
+        predict[i] = 0.5 * grids[i].dt if members[i][1].half_step else grids[i].dt  # solver.damping_velocity
         if drives[i] is None:
             schedules[i] = scene.drive_schedule()
         else:
@@ -194,8 +195,8 @@ def _run_group(effects: EffectSet, members: list[tuple[Scene, Solver, BatchState
     width = int(samples.max())
     out_horn, out_first, out_last = (np.zeros((count, width)) for _ in range(3))
     run = batch_kernel(effects.code)
-    run(spheres, k, d0, lam, inv_m, dt, first, steps, every, schedules, sampled, rates, u, v, a, known, plastic, holder,
-        out_horn, out_first, out_last)  # fmt: skip
+    run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,
+        plastic, holder, out_horn, out_first, out_last)  # fmt: skip
     results = []
     for i, scene in enumerate(scenes):
         m, n = int(samples[i]), scene.spheres

@@ -472,7 +472,7 @@ def _sections(data: dict) -> dict[str, dict]:
     wall = _section(data, "wall", ("material", "youngs_modulus", "poisson_ratio", "yield_strength"))
     holder = _section(data, "holder", ("drag", "friction", "slip_velocity"), required=False)
     drive = _section(horn, "horn.drive", ("frequency", "cycles", "amplitude", "start", "measured", "sensitivity"))
-    solver = _section(data, "solver", ("method", "dt", "rtol", "accuracy"), required=False)
+    solver = _section(data, "solver", ("method", "dt", "rtol", "accuracy", "damping_velocity"), required=False)
     output = _section(data, "output", ("every",), required=False)
     vibrometer = _section(
         data, "vibrometer", ("sample_rate", "bandwidth", "noise_floor", "seed", "range", "bits"), required=False
@@ -542,6 +542,8 @@ def _recorded(data: dict, effects_raw: list[str], default_solver: Solver, every:
     raw.setdefault("solver", {}).update({"method": default_solver.method, "dt": default_solver.dt})
     if default_solver.method in ADAPTIVE_METHODS:
         raw["solver"]["rtol"] = default_solver.rtol
+    if default_solver.half_step:
+        raw["solver"]["damping_velocity"] = default_solver.damping_velocity
     raw.setdefault("output", {})["every"] = every
     if measured is not None:
         raw["horn"]["drive"]["measured"] = measured.path

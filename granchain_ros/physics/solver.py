@@ -23,6 +23,10 @@ DEFAULT_DT = 1.0e-9
 DEFAULT_RTOL = 1.0e-6
 #: Adaptive methods' first step when `Solver.at` makes one: this fraction of the output interval.
 FIRST_STEP_FRACTION = 0.1
+#: The velocity that velocity Verlet's velocity-dependent forces (contact damping, the holder) take at t_{n+1}:
+#: `predicted` v_n + dt a_n (granchain's default) or `half_step` v_n + dt/2 a_n (the paper's scheme: the
+#: half-step velocity of the kick-drift-kick form).
+DAMPING_VELOCITIES = ("predicted", "half_step")
 
 
 @dataclass(frozen=True)
@@ -31,13 +35,20 @@ class Solver:
 
     `dt` [s] is the step of a fixed-step method and the first step of an adaptive one;
     `rtol` applies to the adaptive methods; `accuracy` is the target relative L2 error of the
-    output that method "auto" is resolved for.
+    output that method "auto" is resolved for; `damping_velocity` (verlet only, `DAMPING_VELOCITIES`)
+    the velocity its damping and holder forces take.
     """
 
     method: str = "verlet"
     dt: float = DEFAULT_DT
     rtol: float = DEFAULT_RTOL
     accuracy: float | None = None
+    damping_velocity: str = "predicted"
+
+    @property
+    def half_step(self) -> bool:
+        """Verlet's velocity-dependent forces take the half-step velocity v_n + dt/2 a_n (the paper's scheme)."""
+        return self.damping_velocity == "half_step"
 
     @property
     def fixed_step(self) -> bool:
@@ -68,6 +79,8 @@ class Solver:
         """ "verlet, dt 1e-09 s" or "dopri5, rtol 1e-08"."""
         if self.method == "auto":
             return f"auto for relative L2 {self.accuracy:g}"
+        if self.half_step:
+            return f"{self.method}, dt {self.dt:g} s, half-step damping velocity"
         return f"{self.method}, dt {self.dt:g} s" if self.fixed_step else f"{self.method}, rtol {self.rtol:g}"
 
     def to_dict(self) -> dict[str, Any]:
@@ -77,6 +90,8 @@ class Solver:
         section: dict[str, Any] = {"method": self.method, "dt": self.dt}
         if not self.fixed_step:
             section["rtol"] = self.rtol
+        if self.half_step:
+            section["damping_velocity"] = self.damping_velocity
         return section
 
 
@@ -101,7 +116,13 @@ def solver_from_dict(section: Mapping[str, Any]) -> Solver:
             )
         rtol = number(section["rtol"], "solver.rtol", "", 1e-14, 1.0)
     dt = number(section.get("dt", DEFAULT_DT), "solver.dt", "s", 0.0, 1.0e-3)
-    return Solver(method=method, dt=dt, rtol=rtol, accuracy=accuracy)
+    damping_velocity = section.get("damping_velocity", "predicted")
+    if damping_velocity not in DAMPING_VELOCITIES:
+        raise SceneError("solver.damping_velocity", damping_velocity, f"must be one of {', '.join(DAMPING_VELOCITIES)}")
+    if damping_velocity != "predicted" and method != "verlet":
+        raise SceneError("solver.damping_velocity", damping_velocity,
+                         "applies to verlet (other methods take the forces at their stages' velocities)")  # fmt: skip
+    return Solver(method=method, dt=dt, rtol=rtol, accuracy=accuracy, damping_velocity=damping_velocity)
 
 
 @dataclass(frozen=True)

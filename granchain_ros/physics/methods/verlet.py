@@ -57,13 +57,16 @@ class Samples(NamedTuple):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, inv_m, dt, plastic, holder):  # noqa: ANN001, ANN201
+def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, inv_m, dt, dt_predict, plastic,  # noqa: ANN001, ANN201
+                 holder):  # noqa: ANN001  # fmt: skip
     """Velocity-Verlet steps of the state (u, v, a, force), in place, to the tip at horn_u[s], horn_v[s], s = lo..hi-1.
 
     One pass over the chain per step: sphere j's new position, contact j's force, then
     sphere j-1's new acceleration and velocity (both its contacts are known by then). The
-    velocity-dependent forces at t_{n+1} (contact damping, the holder's drag) use the predicted
-    velocity v_n + dt a_n, which keeps the scheme second order. Each step moves the plastic
+    velocity-dependent forces at t_{n+1} (contact damping, the holder's drag) take the velocity
+    v_n + dt_predict a_n: dt_predict = dt, the predicted velocity (granchain's default), or dt / 2,
+    the half-step velocity of the paper's scheme (`solver.damping_velocity`); both keep the scheme
+    second order. Each step moves the plastic
     history (`plastic`, with `plasticity`). The arrays are unpacked by the caller (a NamedTuple
     field read inside the loop would cost a reference count per step).
     """
@@ -75,13 +78,13 @@ def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, in
     for s in range(lo, hi):
         u_left = u[0] + (dt * v[0] + half_dt2 * a[0])
         u[0] = u_left
-        p_left = v[0] + dt * a[0]
+        p_left = v[0] + dt_predict * a[0]
         f_left = contact_force(effects, horn_u[s] - u_left, horn_v[s] - p_left, k[0], d0[0], lam, plastic, first, True)
         force[0] = f_left
         for j in range(1, n):
             uj = u[j] + (dt * v[j] + half_dt2 * a[j])
             u[j] = uj
-            pj = v[j] + dt * a[j]
+            pj = v[j] + dt_predict * a[j]
             f = contact_force(effects, u_left - uj, p_left - pj, k[j],
                               d0[j], lam, plastic, j, True)  # fmt: skip
             force[j] = f
@@ -98,7 +101,8 @@ def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, in
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, until_record, every, out, written):  # noqa: ANN001, ANN202
+def _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, dt_predict, until_record, every, out,  # noqa: ANN001, ANN202
+                      written):  # noqa: ANN001  # fmt: skip
     """`count` steps to the tip in horn_u[:count], horn_v[:count], writing the state after every `every`-th step."""
     u, v, a, force = state.u, state.v, state.a, state.force
     k, d0, lam, inv_m = chain.stiffness, chain.static_overlap, chain.damping, chain.inverse_mass
@@ -108,7 +112,8 @@ def _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, until_re
     s = np.int64(0)  # not a literal 0, which numba would type the first call of `verlet_steps` with (a second copy)
     while s < count:
         run = min(until_record, count - s)
-        verlet_steps(effects, u, v, a, force, horn_u, horn_v, s, s + run, k, d0, lam, inv_m, dt, plastic, holder)
+        verlet_steps(effects, u, v, a, force, horn_u, horn_v, s, s + run, k, d0, lam, inv_m, dt, dt_predict, plastic,
+                     holder)  # fmt: skip
         s += run
         until_record -= run
         if until_record == 0:
@@ -125,9 +130,10 @@ def _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, until_re
 
 
 @cache
-def verlet_kernel(effects: int) -> Callable:
+def verlet_kernel(effects: int, half_step: bool = False) -> Callable:
     """Compiled velocity-Verlet block integrator for the effect set `effects` (`EffectSet.code`), fed the tip
-    motion as arrays.
+    motion as arrays; with `half_step` its velocity-dependent forces take the half-step velocity (a second
+    specialisation, as the effect code: the default's machine code is the one it always was).
 
     advance(state, horn_u, horn_v, chain, dt, step0, every, out) -> samples written
 
@@ -135,21 +141,24 @@ def verlet_kernel(effects: int) -> Callable:
     are the tip motion at step step0 + s + 1. Each step whose index is a multiple of
     `every` is written to `out` (Samples). The state arrays are updated in place.
     """
-    # Only the code (a plain int) is captured, so numba's on-disk cache keys stay stable across processes.
+    # Only the code (a plain int) and a boolean are captured, so numba's on-disk cache keys stay stable across
+    # processes; numba folds the captured boolean's branch before typing.
 
     @njit(cache=True, nogil=True, error_model="numpy")
     def advance(state, horn_u, horn_v, chain, dt, step0, every, out):  # noqa: ANN001, ANN202
         until_record = every - step0 % every  # steps until the next multiple of `every`
         written = np.int64(0)  # not a literal 0: one specialisation serves both kernels
-        return _steps_and_record(effects, state, horn_u, horn_v, horn_u.shape[0], chain, dt, until_record, every,
-                                 out, written)[1]  # fmt: skip
+        dt_predict = 0.5 * dt if half_step else dt
+        return _steps_and_record(effects, state, horn_u, horn_v, horn_u.shape[0], chain, dt, dt_predict,
+                                 until_record, every, out, written)[1]  # fmt: skip
 
     return advance
 
 
 @cache
-def verlet_drive_kernel(effects: int) -> Callable:
-    """Compiled velocity-Verlet block integrator for the effect set `effects` that evaluates the drive itself.
+def verlet_drive_kernel(effects: int, half_step: bool = False) -> Callable:
+    """Compiled velocity-Verlet block integrator for the effect set `effects` that evaluates the drive itself
+    (`half_step`: as `verlet_kernel`).
 
     advance(state, schedule, chain, dt, step0, steps, every, out) -> samples written
 
@@ -162,12 +171,13 @@ def verlet_drive_kernel(effects: int) -> Callable:
         horn_u, horn_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
         until_record = every - step0 % every
         written = np.int64(0)
+        dt_predict = 0.5 * dt if half_step else dt
         done = 0
         while done < steps:
             count = min(CHUNK_STEPS, steps - done)
             drive_steps(schedule, dt, step0 + done + 1, count, horn_u, horn_v)
-            until_record, written = _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, until_record,
-                                                      every, out, written)  # fmt: skip
+            until_record, written = _steps_and_record(effects, state, horn_u, horn_v, count, chain, dt, dt_predict,
+                                                      until_record, every, out, written)  # fmt: skip
             done += count
         return written
 
@@ -183,7 +193,7 @@ class ChainStepper:
     `advance_drive(drive, steps)` evaluates the drive's closed form inside the kernel (the
     same numbers the sampled path gets from `drive.tip_motion` at those steps). Memory does
     not grow with run length. `solver` (default: the scene file's) must be a verlet solver;
-    its dt is the step.
+    its dt is the step, its damping_velocity the velocity the damping and holder forces take.
     """
 
     def __init__(
@@ -210,8 +220,9 @@ class ChainStepper:
         self.step = 0
         self.started = False
         self._effects = EffectSet.of(scene).code
-        self._advance = verlet_kernel(self._effects)
-        self._advance_drive = verlet_drive_kernel(self._effects)
+        self.half_step = solver.half_step
+        self._advance = verlet_kernel(self._effects, self.half_step)
+        self._advance_drive = verlet_drive_kernel(self._effects, self.half_step)
         self._chain = self.constants.arrays()  # with the contacts' plastic history, which the kernels move
 
     @property
