@@ -20,8 +20,10 @@ DRAG_WEIGHT gamma).
 
 Hertz range. Hertz's law assumes small strains and elastic material: a run whose overlap
 exceeds 1% of the radius, or whose peak contact pressure p0 = (2 E*/pi) sqrt(delta/R*)
-exceeds the onset of yield of a material with a known yield strength (1.6 Y), is flagged; with
-`plasticity` the yield is modelled (Thornton's contacts) and only the overlap is flagged.
+exceeds the onset of yield of a material with a known yield strength (1.6 Y), is flagged. With
+`plasticity` the yield is modelled (Thornton's contacts): the flags then say, per contact type, the
+largest overlap against the yield overlap delta_y, the permanent dent it leaves (the residual overlap
+delta_p of Thornton's unloading from it) and how many contacts yielded (`yield_report`).
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ import numpy as np
 from numba import njit
 
 from ..base.errors import SceneError
-from .contact import chain_constants, flat_contact_modulus
+from .contact import PLASTIC_SLOPE, YIELD_FORCE, chain_constants, flat_contact_modulus, unloading_curve
 from .materials import YIELD_ONSET
 from .scene import Scene
 from .solver import Solver
@@ -104,13 +106,74 @@ def check_step(scene: Scene, solver: Solver | None = None) -> list[str]:
     return []
 
 
-def hertz_flags(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[str]:
-    """Flags for a run's output whose overlaps leave the range of Hertz theory (empty when within it)."""
-    if len(u) == 0:
+@dataclass(frozen=True)
+class ContactYield:
+    """How far the contacts of one type (horn, sphere, wall) went past yield in a run with `plasticity`."""
+
+    label: str  # horn, sphere or wall
+    largest_overlap: float  # m, the largest overlap of these contacts over the run (precompression included)
+    yield_overlap: float  # m, Thornton's delta_y of these contacts (inf: they never yield)
+    dent: float  # m, the largest permanent dent: the residual overlap delta_p of the unloading from the largest
+    yielded: int  # contacts of this type loaded past delta_y
+    contacts: int  # contacts of this type
+
+    @property
+    def ratio(self) -> float:
+        """The largest overlap over the yield overlap (above 1: yielded)."""
+        return self.largest_overlap / self.yield_overlap
+
+
+def contact_types(spheres: int) -> list[tuple[str, int | slice]]:
+    """(label, index of the N+1 contacts) of the three contact types."""
+    return [("horn", 0), ("sphere", slice(1, spheres)), ("wall", spheres)]
+
+
+def peak_overlaps(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> np.ndarray:
+    """The largest overlap [m] of each of the N+1 contacts over a run's samples u (T x N), horn_u (T)."""
+    d = np.empty(scene.spheres + 1)
+    _peak_overlaps(u, horn_u, chain_constants(scene).static_overlap, d)
+    return d
+
+
+def yield_report(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[ContactYield]:
+    """Per contact type, the largest overlap of a `plasticity` run against the yield overlap, its permanent dent
+    and the contacts that yielded (the samples' overlaps: fine output resolves the peaks). Empty without
+    plasticity or samples."""
+    if len(u) == 0 or not scene.has("plasticity"):
         return []
     c = chain_constants(scene)
-    d = np.empty(scene.spheres + 1)  # the largest overlap of each contact over the run
-    _peak_overlaps(u, horn_u, c.static_overlap, d)
+    d = peak_overlaps(scene, u, horn_u)
+    plastic = c.plastic_constants()
+    report = []
+    for label, j in contact_types(scene.spheres):
+        index = np.atleast_1d(np.arange(scene.spheres + 1)[j])
+        if index.size == 0:
+            continue
+        dents = [unloading_curve(float(c.stiffness[i]), float(c.yield_overlap[i]), float(plastic[YIELD_FORCE, i]),
+                                 float(plastic[PLASTIC_SLOPE, i]), float(d[i]))[1] for i in index]  # fmt: skip
+        worst = index[int(np.argmax(d[index] / c.yield_overlap[index]))]
+        report.append(ContactYield(label, float(d[worst]), float(c.yield_overlap[worst]), float(max(dents)),
+                                   int(np.sum(d[index] > c.yield_overlap[index])), int(index.size)))  # fmt: skip
+    return report
+
+
+def yield_flags(report: list[ContactYield]) -> list[str]:
+    """The flags of `yield_report`: one per contact type that yielded, and the share of contacts that did."""
+    flags = [f"the {y.label} contacts yielded (plasticity): largest overlap {y.largest_overlap:.3g} m, "
+             f"{y.ratio:.2f}x the yield overlap {y.yield_overlap:.3g} m; permanent dent {y.dent:.3g} m; "
+             f"{y.yielded} of {y.contacts} contacts yielded" for y in report if y.yielded]  # fmt: skip
+    if flags:
+        total, yielded = sum(y.contacts for y in report), sum(y.yielded for y in report)
+        flags.append(f"{yielded} of {total} contacts ({100 * yielded / total:.0f}%) yielded (plasticity)")
+    return flags
+
+
+def hertz_flags(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[str]:
+    """Flags for a run's output whose overlaps leave the range of Hertz theory (empty when within it); with
+    `plasticity`, the contacts that yielded (`yield_flags`)."""
+    if len(u) == 0:
+        return []
+    d = peak_overlaps(scene, u, horn_u)  # the largest overlap of each contact over the run
     flags = []
     peak = float(np.max(d))
     if peak > MAX_OVERLAP_FRACTION * scene.radius:
@@ -118,7 +181,7 @@ def hertz_flags(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[str]:
         flags.append(f"overlap {peak:.3g} m at contact {j} is {100 * peak / scene.radius:.2g}% of the radius "
                      f"(Hertz theory is taken to hold up to {100 * MAX_OVERLAP_FRACTION:g}%)")  # fmt: skip
     if scene.has("plasticity"):
-        return flags  # the yield is modelled: Thornton's contacts past the onset
+        return flags + yield_flags(yield_report(scene, u, horn_u))  # the yield is modelled: what it did
     r = scene.radius
     sphere = scene.sphere_material
     contacts = [
