@@ -50,13 +50,15 @@ def _checked(args: argparse.Namespace) -> Iterator[None]:
 def paper(args: argparse.Namespace) -> int:
     from ..studies.report.effect_sets import EFFECT_SETS, quick_effect_sets
     from ..studies.report.regime import FULL_GRID, SMALL_GRID
+    from ..studies.report.robustness import CHECKS, FAST_CHECKS
     from ..studies.report.writer import paper_report
 
     with _checked(args):
         path = paper_report(args.out, workers=args.workers, scheduler=args.scheduler, progress=rows_bar("regime map"),
                             grid=SMALL_GRID if args.quick else FULL_GRID,
                             effect_sets=quick_effect_sets() if args.quick else EFFECT_SETS,
-                            status=rows_bar("the paper's drive"))  # fmt: skip
+                            status=rows_bar("the paper's drive"),
+                            checks=FAST_CHECKS if args.quick else CHECKS)  # fmt: skip
     print(f"wrote {path} and its figures")
     return 0
 

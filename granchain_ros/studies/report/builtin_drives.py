@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -13,6 +14,7 @@ from ...analysis.spectrum import amplitude_spectrum, spectral_lines
 from ...physics import Scene, load_scene
 from .paper import PAPER, paper_peak_velocity, wave_speed
 from .paper_drive import yield_excess
+from .robustness import CHECKS, Sensitivity, sensitivities
 
 
 def line_marks(output: np.ndarray, rate: float, base: float, up_to: float = 200e3) -> list[tuple[float, int | None]]:
@@ -43,6 +45,7 @@ class BuiltinDrives:
     yields: dict[int, dict[str, tuple[float, float, str]]]  # `yield_excess` of each run
     crossings: dict[int, Any]  # `analysis.nesterenko.transit` of each run
     resolution: float  # Hz, one bin of paper-3's output spectrum
+    sensitivity: dict[int, Sensitivity]  # each run under `robustness.CHECKS` (empty: not run)
 
     @property
     def widths(self) -> list[tuple[int, float]]:
@@ -50,8 +53,9 @@ class BuiltinDrives:
         return [(n, crossing.width) for n, crossing in self.crossings.items()]
 
 
-def builtin_drives() -> BuiltinDrives:
-    """Run paper-3/6/10 as shipped and read their peaks, metrics, lines, yield flags and speeds."""
+def builtin_drives(checks: Sequence[tuple[str, float, str]] = CHECKS) -> BuiltinDrives:
+    """Run paper-3/6/10 as shipped and read their peaks, metrics, lines, yield flags and speeds; with `checks`,
+    each again under `checks` (`robustness.CHECKS`; none: not checked)."""
     from ...analysis.metrics import run_metrics
     from ...physics import simulate
 
@@ -77,4 +81,7 @@ def builtin_drives() -> BuiltinDrives:
         yields={n: yield_excess(r.warnings) for n, (_, r) in runs.items()},
         crossings={n: transit(r.t, r.v, 2 * scene.radius) for n, (scene, r) in runs.items()},
         resolution=runs[3][0].output_rate / len(runs[3][1].output),
+        sensitivity=dict(zip(runs, sensitivities([(s.name, s) for s, _ in runs.values()], checks), strict=True))
+        if checks
+        else {},
     )

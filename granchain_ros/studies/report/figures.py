@@ -67,10 +67,15 @@ def regime_figure(result: RegimeMap, path: Path, marks: Mapping[int, float]) -> 
                        f"sustained order k under a {SUSTAINED_CYCLES}-cycle drive\n(repeats every kT within "
                        f"{SUSTAINED_THRESHOLD:g} rms; grey: no k <= {SUSTAINED_MAX_ORDER})")  # fmt: skip
     spheres, _ = axes_of(result.rows)
+    fragile = [(a * 1e6, spheres.index(n)) for n, a in result.fragile() if n in spheres]
+    if fragile:
+        left.plot(*zip(*fragile, strict=True), "s", ms=9 if len(spheres) > 5 else 14, mfc="none", mec="k", mew=1.2,
+                  label=f"fragile: one of {len(result.checks)} checks changes k")  # fmt: skip
     shown = [(a * 1e6, spheres.index(n)) for n, a in marks.items() if n in spheres]
     for ax in (left, right):
         if shown:
             ax.plot(*zip(*shown, strict=True), "*", ms=11, color="yellow", mec="k", label="the paper's drive")
+        if shown or (fragile and ax is left):
             ax.legend(loc="upper right", fontsize=7)
     cbar = fig.colorbar(mesh, ax=[left, right], ticks=range(9))
     cbar.ax.set_yticklabels(["none"] + [str(i) for i in range(1, 9)])

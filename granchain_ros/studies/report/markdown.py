@@ -9,10 +9,11 @@ from typing import Any
 import numpy as np
 
 from ...analysis.periodicity import SUSTAINED_CYCLES, SUSTAINED_MAX_ORDER, SUSTAINED_THRESHOLD
+from .checks_markdown import yield_text
 from .effect_sets import EffectSet
 from .paper import PAPER
-from .paper_drive import CONTACTS, PaperDriveStudy
-from .regime import RegimeMap, axes_of, order_grid
+from .paper_drive import CONTACTS, PaperDrive, PaperDriveStudy
+from .regime import REGIME_CHECKS, RegimeMap, axes_of, order_grid
 
 
 def span(lo: float, hi: float) -> str:
@@ -21,9 +22,10 @@ def span(lo: float, hi: float) -> str:
 
 def regime_table(result: RegimeMap) -> str:
     """Markdown: tip amplitude down, spheres across; each cell 'k / s': the locking order after the 20-cycle
-    burst and the sustained order under the 60-cycle drive ('-': none)."""
+    burst and the sustained order under the 60-cycle drive ('-': none); 'k*': a check changes k (fragile)."""
     spheres, amplitudes = axes_of(result.rows)
     k, s = order_grid(result.rows, "locking_order"), order_grid(result.sustained, "sustained_order")
+    fragile = result.fragile()
 
     def cell(x: float) -> str:
         return "-" if np.isnan(x) else f"{int(x)}"
@@ -31,7 +33,8 @@ def regime_table(result: RegimeMap) -> str:
     lines = ["| tip amplitude [um] \\ N | " + " | ".join(str(n) for n in spheres) + " |",
              "|---|" + "---|" * len(spheres)]  # fmt: skip
     for j, a in enumerate(amplitudes):
-        cells = [f"{cell(k[i, j])} / {cell(s[i, j]) if s.shape == k.shape else '?'}" for i in range(len(spheres))]
+        cells = [f"{cell(k[i, j])}{'*' if (n, a) in fragile else ''} / {cell(s[i, j]) if s.shape == k.shape else '?'}"
+                 for i, n in enumerate(spheres)]  # fmt: skip
         lines.append(f"| {a * 1e6:.3g} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -74,6 +77,16 @@ def line_text(metrics: Mapping[str, Any]) -> str:
     return f"{line / 1e3:.2f} kHz = f/{f / line:.2f}" if np.isfinite(line) and line > 0 else "none"
 
 
+def reproduces_text(r: PaperDrive) -> str:
+    """'yes (robust)', 'yes (fragile: check: order; ...)', 'no', 'no (fragile: ...)' or '... (unchecked)'."""
+    answer = "yes" if r.reproduces else "no"
+    if r.sensitivity is None:
+        return f"{answer} (unchecked)"
+    if r.sensitivity.robust:
+        return f"{answer} (robust)" if r.reproduces else answer
+    return f"{answer} (fragile: {'; '.join(r.sensitivity.flips())})"
+
+
 def effect_set_table(study: PaperDriveStudy) -> list[str]:
     """Markdown: one row per effect set and chain at the paper's drive."""
     lines = [
@@ -91,8 +104,9 @@ def effect_set_table(study: PaperDriveStudy) -> list[str]:
             f"| {s.peak:.4f} m/s ({s.target:.4f}) | {line_text(m)} | {order_text(m)} (f/{r.k}) "
             f"| {m['impulse_count']} "
             f"| {period * 1e6:.1f} us ({PAPER[r.spheres]['period'] * 1e6:.0f} us) "
-            f"| {f'k = {k_s}' if k_s else 'none'} (rho {rho:.2f}) | {excess_text(r.yields)} "
-            f"| {'yes' if r.reproduces else 'no'} |"
+            f"| {f'k = {k_s}' if k_s else 'none'} (rho {rho:.2f}) "
+            f"| {yield_text(r.plastic_yield) if r.scene.has('plasticity') else excess_text(r.yields)} "
+            f"| {reproduces_text(r)} |"
         )
     return lines
 
@@ -101,10 +115,19 @@ def effect_set_answer(study: PaperDriveStudy) -> list[str]:
     """The plain answer: which effect sets reproduce f/2, f/3, f/4 at the paper's drive, else what comes closest."""
     lines = []
     for n, spec in PAPER.items():
-        found = study.reproducing(n)
-        if found:
-            names = "; ".join(f"{r.effect_set.name} ({r.search.amplitude * 1e6:.3g} um)" for r in found)
-            lines.append(f"- {n} spheres: f/{spec['k']} at the paper's drive with {names}.")
+        robust, fragile = study.reproducing(n, robust=True), study.reproducing(n, robust=False)
+        unchecked = [r for r in fragile if r.sensitivity is None]
+        if unchecked:
+            names = "; ".join(f"{r.effect_set.name} ({r.search.amplitude * 1e6:.3g} um)" for r in unchecked)
+            lines.append(f"- {n} spheres: f/{spec['k']} at the paper's drive with {names} (not checked).")
+            continue
+        if robust or fragile:
+            names = "; ".join(f"{r.effect_set.name} ({r.search.amplitude * 1e6:.3g} um)" for r in robust) or "none"
+            weak = "; ".join(f"{r.effect_set.name} ({r.search.amplitude * 1e6:.3g} um; flips with "
+                             f"{', '.join(x.split(':')[0] for x in r.sensitivity.flips())})"
+                             for r in fragile if r.sensitivity is not None)  # fmt: skip
+            lines.append(f"- {n} spheres: f/{spec['k']} at the paper's drive, robust under every check, with {names}"
+                         + (f"; fragile (flipped by a check) with {weak}" if weak else "") + ".")  # fmt: skip
             continue
         best = study.closest(n)
         m = best.metrics
@@ -117,6 +140,27 @@ def effect_set_answer(study: PaperDriveStudy) -> list[str]:
     return lines
 
 
+def fragility_lines(result: RegimeMap) -> list[str]:
+    """What the map's checks found: the cells marked * (fragile), those of the paper's chains named."""
+    if not result.checks:
+        return ["The map's cells were not put to the checks (no cell is marked fragile)."]
+    fragile = result.fragile()
+    names = ", ".join(name for name, _, _ in REGIME_CHECKS if name in result.checks)
+    lines = [f"'*': fragile, the locking order after the burst changes under one of {len(result.checks)} checks "
+             f"({names}; the 20-cycle burst only: a subset of \"How robust\", for cost, "
+             f"{len(result.checks)} sweeps of the map's {len(result.rows)} cells, {result.checks_ran} rows run by "
+             f"this call). {len(fragile)} of {len(result.rows)} cells are fragile."]  # fmt: skip
+    for n, spec in PAPER.items():
+        cells = sorted((a, why) for (m, a), why in fragile.items() if m == n)
+        locked = [(a, why) for a, why in cells
+                  if any(r["chain.spheres"] == n and r["horn.drive.amplitude"] == a
+                         and r.get("locking_order") == spec["k"] for r in result.rows)]  # fmt: skip
+        if cells:
+            text = "; ".join(f"{a * 1e6:.3g} um ({', '.join(why)})" for a, why in locked) or "none of them"
+            lines.append(f"- {n} spheres: {len(cells)} fragile cells; of the cells locked at f/{spec['k']}: {text}.")
+    return lines
+
+
 def regime_markdown(result: RegimeMap, effect_set: EffectSet, stem: str) -> str:
     """out/STEM.md of a regime map: its legend, its table and what it cost."""
     legend = (f"Regime map of {effect_set.name} ({effect_set.keys()}): in each cell the locking order k after a "
@@ -124,7 +168,8 @@ def regime_markdown(result: RegimeMap, effect_set: EffectSet, stem: str) -> str:
               f"periods) / the sustained order under a {SUSTAINED_CYCLES}-cycle drive (the smallest k <= "
               f"{SUSTAINED_MAX_ORDER} whose residual rho_k is below {SUSTAINED_THRESHOLD:g}); '-': none. "
               f"Rows: {stem}.parquet, {stem}_sustained.parquet.")  # fmt: skip
-    return f"{legend}\n\n{regime_table(result)}\n\n{regime_summary(result)}\n"
+    fragility = "\n".join(fragility_lines(result))
+    return f"{legend}\n\n{regime_table(result)}\n\n{regime_summary(result)}\n{result.inputs}\n\n{fragility}\n"
 
 
 def floor_text(regime: RegimeMap) -> str:

@@ -13,10 +13,12 @@ import numpy as np
 from ...analysis.nesterenko import transit
 from ...analysis.periodicity import SUSTAINED_CYCLES
 from ...base.errors import SceneError
-from ...physics import load_scene
+from ...physics import Scene, load_scene
+from ...physics.stability import ContactYield, yield_report
 from .drive_search import DriveSearch, drive_for_peak
 from .effect_sets import EFFECT_SETS, EffectSet
 from .paper import PAPER, paper_peak_velocity, wave_speed
+from .robustness import CHECKS, Sensitivity, sensitivities
 
 #: A yield flag of `physics.stability.hertz_flags` (the one place contact pressures are computed).
 _YIELD_FLAG = re.compile(r"peak contact pressure (\S+) Pa at the (\w+) contact exceeds the onset of yield of "
@@ -53,6 +55,9 @@ class PaperDrive:
     speed_note: str
     t: np.ndarray  # s
     output: np.ndarray  # m/s, the last sphere
+    scene: Scene  # the chain at the amplitude found
+    plastic_yield: list[ContactYield]  # `physics.stability.yield_report` of the 20-cycle run (empty: no plasticity)
+    sensitivity: Sensitivity | None = None  # the checks of `robustness.CHECKS` (None: not run)
 
     @property
     def k(self) -> int:
@@ -63,6 +68,15 @@ class PaperDrive:
         """At the paper's drive (the root finder converged), the output locks at the paper's order: lowest line
         at f/k and impulses every k periods."""
         return self.search.converged and self.metrics["locking_order"] == self.k
+
+    @property
+    def robust(self) -> bool:
+        """Every check of `robustness.CHECKS` gives the same orders (False when they were not run)."""
+        return self.sensitivity is not None and self.sensitivity.robust
+
+    @property
+    def reproduces_robustly(self) -> bool:
+        return self.reproduces and self.robust
 
     @property
     def readings(self) -> int:
@@ -96,18 +110,22 @@ class PaperDriveStudy:
     def sets(self) -> list[EffectSet]:
         return list(dict.fromkeys(r.effect_set for r in self.results))
 
-    def reproducing(self, spheres: int) -> list[PaperDrive]:
-        return [r for r in self.results if r.spheres == spheres and r.reproduces]
+    def reproducing(self, spheres: int, robust: bool | None = None) -> list[PaperDrive]:
+        """The runs of this chain that lock at the paper's order (`robust`: only those robust, or only fragile)."""
+        return [r for r in self.results if r.spheres == spheres and r.reproduces
+                and (robust is None or r.robust == robust)]  # fmt: skip
 
     def closest(self, spheres: int) -> PaperDrive:
         return min((r for r in self.results if r.spheres == spheres), key=PaperDrive.closeness)
 
     def best_set(self) -> EffectSet:
-        """The effect set that reproduces the most chains, then with the smallest summed miss."""
+        """The effect set that reproduces the most chains robustly, then the most at all, then with the smallest
+        summed miss."""
 
-        def key(s: EffectSet) -> tuple[int, float]:
+        def key(s: EffectSet) -> tuple[int, int, float]:
             runs = self.of(s)
-            return (-sum(r.reproduces for r in runs), sum(r.miss for r in runs))
+            return (-sum(r.reproduces_robustly for r in runs), -sum(r.reproduces for r in runs),
+                    sum(r.miss for r in runs))  # fmt: skip
 
         return min(self.sets(), key=key)
 
@@ -115,8 +133,10 @@ class PaperDriveStudy:
 def paper_drive(
     effect_sets: Sequence[EffectSet] = EFFECT_SETS,
     progress: Callable[[int, int], None] | None = None,
+    checks: Sequence[tuple[str, float, str]] = CHECKS,
 ) -> PaperDriveStudy:
-    """Run paper-3/6/10 of each effect set at the tip amplitude where sphere 1 peaks at the paper's implied v_m."""
+    """Run paper-3/6/10 of each effect set at the tip amplitude where sphere 1 peaks at the paper's implied v_m;
+    each run again under `checks` (`robustness.CHECKS`; none: not checked), its `sensitivity`."""
     from ...analysis.metrics import run_metrics
     from ...analysis.periodicity import sustained_order
     from ...base.errors import SimulationError
@@ -153,7 +173,12 @@ def paper_drive(
             sustained = sustained_order(lr.output, long.output_rate, long.drive.frequency, long.drive.duration)
             crossing = transit(r.t, r.v, 2 * at.radius)
             results.append(PaperDrive(effect_set, n, search, metrics, sustained, yield_excess(r.warnings),
-                                      crossing.speed, crossing.note, r.t, r.output))  # fmt: skip
+                                      crossing.speed, crossing.note, r.t, r.output, at,
+                                      yield_report(at, r.u, r.horn_u)))  # fmt: skip
             if progress:
                 progress(len(results), total)
+    if checks and results:
+        for r, sensitivity in zip(results, sensitivities([(f"{r.effect_set.name}, {r.spheres}", r.scene)
+                                                          for r in results], checks), strict=True):  # fmt: skip
+            r.sensitivity = sensitivity
     return PaperDriveStudy(results, skipped, time.perf_counter() - started)

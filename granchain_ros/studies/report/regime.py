@@ -76,6 +76,13 @@ class RegimeMap:
     workers: int | None
     ran: int = 0  # rows run by this call (the others were already ok in the Parquet files: resumed)
     files: list[Path] = field(default_factory=list)
+    checks: dict[str, list[dict]] = field(default_factory=dict)  # the burst sweep under each of REGIME_CHECKS
+    checks_ran: int = 0  # check rows run by this call
+    inputs: str = ""  # the map's inputs: scene, method, dt, version (`record.inputs_line`)
+
+    def fragile(self) -> dict[tuple[int, float], list[str]]:
+        """`fragile_cells` of the map (empty when the checks were not run)."""
+        return fragile_cells(self.rows, self.checks)
 
 
 def run_regime_sweeps(
@@ -146,3 +153,64 @@ def subharmonic_windows(
         else:
             windows.append((int(value), a, a))
     return windows
+
+
+# -- fragility: the map again under a subset of the report's checks ----------------------------------
+#: The checks each cell of the map is run under (a subset of `robustness.CHECKS`, for cost: the 20-cycle burst
+#: only, four sweeps of the map's size): (name, tip amplitude factor, scene keys).
+REGIME_CHECKS: tuple[tuple[str, float, dict[str, Any]], ...] = (
+    ("drive x0.99", 0.99, {}),
+    ("drive x1.01", 1.01, {}),
+    ("dt/2", 1.0, {"solver.dt": 0.5e-9, "output.every": 20}),
+    ("half-step damping velocity", 1.0, {"solver.damping_velocity": "half_step"}),
+)
+
+
+def run_check_sweeps(
+    out: Path,
+    workers: int | None,
+    scheduler: str | None,
+    progress: Callable[[int, int], None] | None,
+    grid: RegimeGrid,
+    effect_set: EffectSet,
+    stem: str,
+) -> tuple[dict[str, list[dict]], int]:
+    """The 20-cycle burst sweep of the map under each of `REGIME_CHECKS` (resumable: out/STEM_check_I.parquet,
+    beside its sweep file); ({check: rows}, rows run by this call)."""
+    checks, ran = {}, 0
+    for i, (name, factor, keys) in enumerate(REGIME_CHECKS, start=1):
+        checked = RegimeGrid(grid.spheres, tuple(factor * a for a in grid.amplitudes))
+        data = regime_sweep_data(checked, {**effect_set.overrides, **keys})
+        header = (
+            f"# Regime map of {effect_set.name} under the check '{name}' (a cell whose locking order it "
+            f"changes is fragile), written by `granchain report`.\n"
+            f"# Rerun or extend: granchain sweep {stem}_check_{i}.sweep.yaml --out {stem}_check_{i}.parquet\n"
+        )
+        write_atomic(out / f"{stem}_check_{i}.sweep.yaml", header + yaml.safe_dump(data, sort_keys=False))
+        report = run_sweep(parse_sweep(data), out / f"{stem}_check_{i}.parquet", scheduler=scheduler, workers=workers,
+                           progress=progress)  # fmt: skip
+        if report.interrupted:
+            raise KeyboardInterrupt(f"{out / stem}_check_{i}.parquet keeps its rows done; the same command goes on "
+                                    "from there")  # fmt: skip
+        checks[name], ran = report.rows, ran + report.ran
+    return checks, ran
+
+
+def fragile_cells(rows: list[dict], checks: Mapping[str, list[dict]]) -> dict[tuple[int, float], list[str]]:
+    """{(spheres, tip amplitude [m]) of the map: ['check: k', ...]} of the cells whose locking order a check changes
+    (a check's rows are matched to the map's by chain and by the rank of their amplitude)."""
+    spheres, amplitudes = axes_of(rows)
+    base = order_grid(rows, "locking_order")
+    fragile: dict[tuple[int, float], list[str]] = {}
+    for name, check_rows in checks.items():
+        if not check_rows:
+            continue
+        other = order_grid(check_rows, "locking_order")
+        if other.shape != base.shape:
+            continue
+        for i, n in enumerate(spheres):
+            for j, a in enumerate(amplitudes):
+                x, y = base[i, j], other[i, j]
+                if not (np.isnan(x) and np.isnan(y)) and x != y:
+                    fragile.setdefault((n, a), []).append(f"{name}: {'-' if np.isnan(y) else int(y)}")
+    return fragile

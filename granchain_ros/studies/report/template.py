@@ -23,12 +23,14 @@ from ...analysis.periodicity import (
 )
 from ...physics.materials import MATERIALS
 from .builtin_drives import BuiltinDrives
+from .checks_markdown import checked_section, plastic_section, robust_section
 from .drive_search import DRIVE_BRACKET, PEAK_TOLERANCE, SCAN_POINTS
 from .effect_sets import EFFECT_SETS, EffectSet
 from .markdown import (
     effect_set_answer,
     effect_set_table,
     floor_text,
+    fragility_lines,
     order_text,
     regime_summary,
     regime_table,
@@ -37,7 +39,10 @@ from .markdown import (
 )
 from .paper import PAPER
 from .paper_drive import CONTACTS, PaperDriveStudy
+from .plasticity import Comparison
+from .record import inputs_line
 from .regime import RegimeMap, axes_of, subharmonic_windows
+from .robustness import CHECKS, Sensitivity
 
 
 @dataclass
@@ -62,6 +67,8 @@ class PaperReport:
     regime: RegimeMap  # the paper's model
     best_regime: RegimeMap | None  # the best effect set's, when that is not the paper's model
     figures: ReportFigures
+    comparisons: list[Comparison]  # plasticity's part (`plasticity.compare_plasticity`)
+    checks: Sequence[tuple[str, float, str]] = CHECKS  # the checks each run was put to
 
 
 REPORT = """\
@@ -109,6 +116,7 @@ Eq. 2 overstates the force; the elastic model is used there all the same.
 | lines off the multiples of f/k | impulses | locking order |
 |---|---|---|---|---|---|---|---|
 {period_rows}
+{builtin_inputs} How robust each of these orders, periods and lines is: "How robust", below.
 The locking order takes the lowest line as f/k when it lies within 5% of f/k. A line counts as a
 multiple of f/k only within {bins:g} bins of one (a bin is {bin_khz:.2f} kHz for 600 us, so {tolerance_khz:.2f} kHz),
 1.4x the error of a refined line of a pure tone on such a record. Lines off every multiple are listed
@@ -153,7 +161,8 @@ Eq. 8 within 1% and Eq. 7's width within 15%); the impulses here are narrower th
 long-wave profile, and their speed is below Eq. 8 (last column of the matched table: measured over
 Eq. 8, here and in the paper).
 
-{paper_drive_section}{regime_section}{regime_findings}"""
+{paper_drive_section}{robust_section}{plastic_section}{regime_section}{regime_findings}{checked_section}"""
+
 
 PAPER_DRIVE = """\
 ## The paper at its own drive
@@ -177,7 +186,8 @@ peak pressure over the onset of yield
 per contact type (none: all below); impulses: the output's peaks of at least half the largest.
 
 {table}
-{runs} runs at the paper's drive in {seconds:.0f} s (root finding included).
+{inputs} {runs} runs at the paper's drive in {seconds:.0f} s (root finding and the checks \
+of "How robust" included).
 
 **Which effect sets reproduce f/2, f/3, f/4 at the paper's drive:**
 
@@ -213,7 +223,9 @@ columns `locking_order`, `sustained_order`, `sustained_residual`).
 {table}
 
 {summary}
+{inputs}
 
+{fragility}
 """
 
 
@@ -227,7 +239,7 @@ def render_report(report: PaperReport) -> str:
     b = report.builtin
     return REPORT.format(
         b=b,
-        summary=_block(_summary(b, report.study, report.regime)),
+        summary=_block(_summary(b, report.study, report.regime)[:-1] + _checks_summary(report)),
         reached=100 * b.reached_tip,
         peak_rows=_block(_peak_rows(b)),
         steel_yield=MATERIALS["chrome_steel"].yield_strength / 1e9,
@@ -245,7 +257,11 @@ def render_report(report: PaperReport) -> str:
         eq9=solitary_wave_width(1.0),
         eq7=profile_half_width(1.0),
         width_rows=_block(_width_rows(b)),
+        builtin_inputs=inputs_line("paper-3/6/10 as shipped", b.runs[3][0]),
         paper_drive_section=_paper_drive_section(report),
+        robust_section=robust_section(_robust_rows(report), report.checks),
+        plastic_section=plastic_section(report.comparisons),
+        checked_section=checked_section(),
         regime_section=_regime_section(report.regime, "the paper's model"),
         regime_findings=_block(_regime_findings(report.regime) + _best_regime_lines(report)),
     )
@@ -353,7 +369,9 @@ def _summary(b: BuiltinDrives, study: PaperDriveStudy, regime: RegimeMap) -> lis
         r = model.get(n)
         if r is not None:
             got = "yes" if r.reproduces else f"no, {order_text(r.metrics)}"
-            parts.append(f"{n} spheres f/{spec['k']}: {got}")
+            robust = "" if r.sensitivity is None else " (robust)" if r.robust else (
+                f" (**{r.sensitivity.grade()}**: {'; '.join(r.sensitivity.flips())})")  # fmt: skip
+            parts.append(f"{n} spheres f/{spec['k']}: {got}{robust}")
     if parts:
         lines.append(f"- At the paper's own drive the paper's model gives: {'; '.join(parts)}.")
         past = {n: max((p / onset for p, onset, _ in r.yields.values()), default=0.0) for n, r in model.items()}
@@ -362,10 +380,12 @@ def _summary(b: BuiltinDrives, study: PaperDriveStudy, regime: RegimeMap) -> lis
                      else "  There every contact stays below the onset of yield.")  # fmt: skip
     for n, spec in PAPER.items():
         if n in model and not model[n].reproduces:
-            others = [r.effect_set.name for r in study.reproducing(n)]
+            robust = [r.effect_set.name for r in study.reproducing(n, robust=True)]
+            fragile = [r.effect_set.name for r in study.reproducing(n, robust=False)]
             lines.append(
-                f"  For {n} spheres f/{spec['k']} comes with: {', '.join(others) or 'none of the effect sets run'}."
-            )
+                f"  For {n} spheres f/{spec['k']} comes robustly with: {', '.join(robust) or 'none of the effect sets'}"
+                + (f"; and fragile (a check flips it) with: {', '.join(fragile)}" if fragile else "") + "."
+            )  # fmt: skip
     speeds = [(r.speed - PAPER[n]["numerical"]) / PAPER[n]["numerical"] for n, r in model.items()]
     if speeds:
         lines.append("- Solitary-wave speeds at matched sphere-1 peaks against the paper's numerical ones: "
@@ -381,6 +401,41 @@ def _summary(b: BuiltinDrives, study: PaperDriveStudy, regime: RegimeMap) -> lis
     lead = "Locking is a transient: of" if held == 0 else "Of"
     lines.append(f"- {lead} the {locked} regime-map cells where the paper's chains lock at the paper's order after a "
                  f"20-cycle burst, {held} repeat with that period under a {SUSTAINED_CYCLES}-cycle drive.")  # fmt: skip
+    return lines + [""]
+
+
+def _robust_rows(report: PaperReport) -> list[tuple[str, Sensitivity]]:
+    """(label, sensitivity) of every checked run: the built-in drives, then every effect set at the paper's drive."""
+    rows = [(f"paper-{n} as shipped ({scene.drive.amplitude * 1e6:.1f} um)", report.builtin.sensitivity[n])
+            for n, (scene, _) in report.builtin.runs.items() if n in report.builtin.sensitivity]  # fmt: skip
+    rows += [(f"{r.effect_set.name}, {r.spheres} spheres, paper's drive ({r.search.amplitude * 1e6:.4g} um)",
+              r.sensitivity) for r in report.study.results if r.sensitivity is not None]  # fmt: skip
+    return rows
+
+
+def _checks_summary(report: PaperReport) -> list[str]:
+    """The lines of "In short" on the checks: how many orders are robust; plasticity's part."""
+    rows = _robust_rows(report)
+    lines = []
+    if rows:
+        fragile = [label for label, s in rows if not s.robust]
+        numerics = [label for label, s in rows if not s.numerically_robust]
+        lines.append(f"- Of the {len(rows)} orders this report reads from its runs, {len(rows) - len(fragile)} are "
+                     f"robust under all {len(report.checks)} checks (half the step, drive -5% to +5%, dop853, the "
+                     f"half-step damping velocity), {len(fragile) - len(numerics)} flip only with the drive and "
+                     f"{len(numerics)} with the integration itself (\"How robust\").")  # fmt: skip
+    same = [c for c in report.comparisons if c.elastic_at_plastic.reading.order() == c.plastic.reading.order()]
+    if report.comparisons:
+        more = ", ".join(f"{100 * (c.plastic.scene.drive.amplitude / c.elastic.scene.drive.amplitude - 1):+.0f}%"
+                         for c in report.comparisons)  # fmt: skip
+        lines.append(f"- Plasticity at the same tip amplitude gives the elastic model's order for {len(same)} of "
+                     f"{len(report.comparisons)} chains; what it changes is the tip amplitude the paper's sphere-1 "
+                     f"peak needs ({more} for {', '.join(str(c.spheres) for c in report.comparisons)} spheres) and "
+                     "the dents (\"Plasticity's part\").")  # fmt: skip
+    fragile_map = report.regime.fragile()
+    if report.regime.checks:
+        lines.append(f"- {len(fragile_map)} of {len(report.regime.rows)} regime-map cells change their locking order "
+                     f"under one of {len(report.regime.checks)} checks (marked * in the map).")  # fmt: skip
     return lines + [""]
 
 
@@ -411,6 +466,7 @@ def _paper_drive_section(report: PaperReport) -> str:
         sustained_cycles=SUSTAINED_CYCLES,
         threshold=SUSTAINED_THRESHOLD,
         table=_block(effect_set_table(study)),
+        inputs=inputs_line("paper-3/6/10 with each effect set's keys", study.results[0].scene) if study.results else "",
         runs=len(study.results),
         seconds=study.seconds,
         answer=_block(effect_set_answer(study)),
@@ -435,6 +491,8 @@ def _regime_section(regime: RegimeMap, label: str) -> str:
         label=label,
         table=regime_table(regime),
         summary=regime_summary(regime),
+        inputs=regime.inputs,
+        fragility=_block(fragility_lines(regime)),
     )
 
 
