@@ -126,8 +126,9 @@ def effect_set_answer(study: PaperDriveStudy) -> list[str]:
             weak = "; ".join(f"{r.effect_set.name} ({r.search.amplitude * 1e6:.3g} um; flips with "
                              f"{', '.join(x.split(':')[0] for x in r.sensitivity.flips())})"
                              for r in fragile if r.sensitivity is not None)  # fmt: skip
-            lines.append(f"- {n} spheres: f/{spec['k']} at the paper's drive, robust under every check, with {names}"
-                         + (f"; fragile (flipped by a check) with {weak}" if weak else "") + ".")  # fmt: skip
+            lead = f"- {n} spheres: f/{spec['k']} at the paper's drive"
+            head = f"{lead}, robust under every check, with {names}" if robust else f"{lead}, robust with no set"
+            lines.append(head + (f"; fragile (flipped by a check) with {weak}" if weak else "") + ".")
             continue
         best = study.closest(n)
         m = best.metrics
@@ -147,9 +148,9 @@ def fragility_lines(result: RegimeMap) -> list[str]:
     fragile = result.fragile()
     names = ", ".join(name for name, _, _ in REGIME_CHECKS if name in result.checks)
     lines = [f"'*': fragile, the locking order after the burst changes under one of {len(result.checks)} checks "
-             f"({names}; the 20-cycle burst only: a subset of \"How robust\", for cost, "
-             f"{len(result.checks)} sweeps of the map's {len(result.rows)} cells, {result.checks_ran} rows run by "
-             f"this call). {len(fragile)} of {len(result.rows)} cells are fragile."]  # fmt: skip
+             f"({names}; the 20-cycle burst only: a subset of \"How robust\", for cost: one sweep of "
+             f"{sum(len(v) for v in result.checks.values())} rows, {result.checks_ran} of them run by this call). "
+             f"{len(fragile)} of {len(result.rows)} cells are fragile."]  # fmt: skip
     for n, spec in PAPER.items():
         cells = sorted((a, why) for (m, a), why in fragile.items() if m == n)
         locked = [(a, why) for a, why in cells

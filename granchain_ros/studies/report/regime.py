@@ -21,7 +21,7 @@ import yaml
 from ...analysis.periodicity import SUSTAINED_CYCLES
 from ...base.outputs import write_atomic
 from ...physics import load_scene
-from ..sweep import Sweep, parse_sweep, run_sweep
+from ..sweep import Sweep, parse_sweep, row_id, run_sweep
 from .effect_sets import EffectSet
 
 
@@ -157,7 +157,7 @@ def subharmonic_windows(
 
 # -- fragility: the map again under a subset of the report's checks ----------------------------------
 #: The checks each cell of the map is run under (a subset of `robustness.CHECKS`, for cost: the 20-cycle burst
-#: only, four sweeps of the map's size): (name, tip amplitude factor, scene keys).
+#: only, one sweep of four times the map's rows): (name, tip amplitude factor, scene keys).
 REGIME_CHECKS: tuple[tuple[str, float, dict[str, Any]], ...] = (
     ("drive x0.99", 0.99, {}),
     ("drive x1.01", 1.01, {}),
@@ -175,25 +175,36 @@ def run_check_sweeps(
     effect_set: EffectSet,
     stem: str,
 ) -> tuple[dict[str, list[dict]], int]:
-    """The 20-cycle burst sweep of the map under each of `REGIME_CHECKS` (resumable: out/STEM_check_I.parquet,
-    beside its sweep file); ({check: rows}, rows run by this call)."""
-    checks, ran = {}, 0
-    for i, (name, factor, keys) in enumerate(REGIME_CHECKS, start=1):
-        checked = RegimeGrid(grid.spheres, tuple(factor * a for a in grid.amplitudes))
-        data = regime_sweep_data(checked, {**effect_set.overrides, **keys})
-        header = (
-            f"# Regime map of {effect_set.name} under the check '{name}' (a cell whose locking order it "
-            f"changes is fragile), written by `granchain report`.\n"
-            f"# Rerun or extend: granchain sweep {stem}_check_{i}.sweep.yaml --out {stem}_check_{i}.parquet\n"
-        )
-        write_atomic(out / f"{stem}_check_{i}.sweep.yaml", header + yaml.safe_dump(data, sort_keys=False))
-        report = run_sweep(parse_sweep(data), out / f"{stem}_check_{i}.parquet", scheduler=scheduler, workers=workers,
-                           progress=progress)  # fmt: skip
-        if report.interrupted:
-            raise KeyboardInterrupt(f"{out / stem}_check_{i}.parquet keeps its rows done; the same command goes on "
-                                    "from there")  # fmt: skip
-        checks[name], ran = report.rows, ran + report.ran
-    return checks, ran
+    """The 20-cycle burst of the map under each of `REGIME_CHECKS`, as one sweep of explicit rows (one Dask start:
+    resumable, out/STEM_checks.parquet beside its sweep file); ({check: rows}, rows run by this call)."""
+    base = load_scene("paper-6").default_solver.dt
+    every = load_scene("paper-6").time_grid().every
+    rows, owner = [], []
+    for name, factor, keys in REGIME_CHECKS:
+        for n in grid.spheres:
+            for a in grid.amplitudes:
+                rows.append({"chain.spheres": n, "horn.drive.amplitude": factor * a,
+                             "solver.dt": keys.get("solver.dt", base), "output.every": keys.get("output.every", every),
+                             "solver.damping_velocity": keys.get("solver.damping_velocity", "predicted")})  # fmt: skip
+                owner.append(name)
+    data: dict[str, Any] = {"scene": "paper-6", "list": rows, "batch": 12}
+    if effect_set.overrides:
+        data["set"] = dict(effect_set.overrides)
+    header = (
+        f"# Regime map of {effect_set.name} under the checks {', '.join(n for n, _, _ in REGIME_CHECKS)} (a cell "
+        "whose locking order one changes is fragile), written by `granchain report`.\n"
+        f"# Rerun or extend: granchain sweep {stem}_checks.sweep.yaml --out {stem}_checks.parquet\n"
+    )
+    write_atomic(out / f"{stem}_checks.sweep.yaml", header + yaml.safe_dump(data, sort_keys=False))
+    sweep = parse_sweep(data)
+    report = run_sweep(sweep, out / f"{stem}_checks.parquet", scheduler=scheduler, workers=workers, progress=progress)
+    if report.interrupted:
+        raise KeyboardInterrupt(f"{out / stem}_checks.parquet keeps its rows done; the same command goes on from there")
+    by_id = {r["row_id"]: r for r in report.rows}
+    checks: dict[str, list[dict]] = {name: [] for name, _, _ in REGIME_CHECKS}
+    for name, r in zip(owner, sweep.rows, strict=True):
+        checks[name].append(by_id.get(row_id({**sweep.fixed, **r}), {"status": "missing"}))
+    return checks, report.ran
 
 
 def fragile_cells(rows: list[dict], checks: Mapping[str, list[dict]]) -> dict[tuple[int, float], list[str]]:
