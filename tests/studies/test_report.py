@@ -311,8 +311,8 @@ def test_committed_paper_drive_rows_regenerate_within_the_stated_tolerances() ->
 def test_independent_code_confirms_the_reports_orders() -> None:
     """tests/independent_verlet.py (no granchain): the paper's model at the committed paper's drive gives the
     report's lowest lines and spectral orders for 3, 6, 10 spheres; + plasticity, 6 spheres gives the report's f/3
-    at 1 ns with the predicted damping velocity, and the order granchain gives at 0.25 ns with the half-step one
-    (the issue: f/4 there, so the report's f/3 is fragile). ~1 min."""
+    at 1 ns with the predicted damping velocity, and the lowest line granchain gives at 0.25 ns with the half-step
+    one, which is not f/3 (so the report's f/3 is fragile). ~1.5 min."""
     from granchain_ros.physics.solver import Solver
     from tests.independent_rig import Rig
     from tests.independent_verlet import lowest_line, run, spectral_order
@@ -333,7 +333,9 @@ def test_independent_code_confirms_the_reports_orders() -> None:
     assert dents[1:6].max() == pytest.approx(112e-9, rel=0.05) and dents[6] == pytest.approx(81e-9, rel=0.05)
     _, _, half, _ = run(rig, 0.25e-9, 600e-6, 0.5, plastic=True)
     ours = simulate(scene, Solver("verlet", dt=0.25e-9, damping_velocity="half_step")).output
-    k_ind, k_ours = (spectral_order(lowest_line(x, 1e8), 73e3) for x in (half, ours))
-    assert k_ind == k_ours == 4
+    lines = [lowest_line(x, 1e8) for x in (half, ours)]
+    assert lines[0] == pytest.approx(lines[1], abs=1.0)  # the two codes agree (to ~5e-9 of the output)
+    # ... and both lose the f/3: 16.95 kHz = f/4.31 when this was written (the issue read f/4).
+    assert spectral_order(lines[0], 73e3) != 3 and spectral_order(lines[1], 73e3) != 3
     robust = _row(text, r"^\| \+ plasticity, 6 spheres, paper's drive \([\d.]+ um\) \| (.+)$")
     assert "fragile: integration" in robust[1]
