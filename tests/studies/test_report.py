@@ -12,6 +12,7 @@ import pytest
 from granchain_ros.cli import main
 from granchain_ros.physics import load_scene, simulate
 from granchain_ros.physics.contact import chain_constants, overlaps
+from granchain_ros.physics.scene import scene_source
 from granchain_ros.studies.report.effect_sets import quick_effect_sets
 from granchain_ros.studies.report.paper import PAPER
 from granchain_ros.studies.report.regime import REGIME_AMPLITUDES, SMALL_GRID, subharmonic_windows
@@ -277,7 +278,8 @@ def test_committed_report_agrees_with_the_built_in_scenes() -> None:
         assert m["lowest_line"] / 1e3 == pytest.approx(float(row[3]), abs=TOL["line_tolerance"])
         assert order_text(m) == row[4] and m["impulse_count"] == int(row[5])
         # The scene's description says what the report says of it: its order there and whether it is fragile.
-        assert order_text(m).split(" (")[0] in scene.description or f"f/{m['locking_order']}" in scene.description
+        description = scene_source(f"paper-{n}-plastic")["description"]
+        assert f"It gives {order_text(m)} there" in description
 
 
 @pytest.mark.hard
