@@ -110,7 +110,8 @@ def test_report_holds_the_effect_set_table_at_the_paper_drive(report: Path) -> N
     # The plain answer: one line per chain, either who reproduces it or what comes closest.
     answer = text.split("**Which effect sets reproduce f/2, f/3, f/4 at the paper's drive:**")[1]
     for n, spec in PAPER.items():
-        assert re.search(rf"^- {n} spheres: (f/{spec['k']} at the paper's drive(, robust under every check,)? with|"
+        assert re.search(rf"^- {n} spheres: (f/{spec['k']} at the paper's drive(, robust under every check, with|"
+                         r", robust with no set; fragile \(flipped by a check\) with| with)|"
                          rf"no effect set gives "
                          rf"f/{spec['k']} at the paper's drive\. Closest: )", answer, re.M), n  # fmt: skip
     # The matched-peak speeds: at the paper's v_m, within 6% of the paper's numerical speeds.
