@@ -21,7 +21,7 @@ import yaml
 from ...analysis.periodicity import SUSTAINED_CYCLES
 from ...base.outputs import write_atomic
 from ...physics import load_scene
-from ..sweep import Sweep, parse_sweep, run_sweep
+from ..sweep import Sweep, parse_sweep, row_id, run_sweep
 from .effect_sets import EffectSet
 
 
@@ -76,6 +76,13 @@ class RegimeMap:
     workers: int | None
     ran: int = 0  # rows run by this call (the others were already ok in the Parquet files: resumed)
     files: list[Path] = field(default_factory=list)
+    checks: dict[str, list[dict]] = field(default_factory=dict)  # the burst sweep under each of REGIME_CHECKS
+    checks_ran: int = 0  # check rows run by this call
+    inputs: str = ""  # the map's inputs: scene, method, dt, version (`record.inputs_line`)
+
+    def fragile(self) -> dict[tuple[int, float], list[str]]:
+        """`fragile_cells` of the map (empty when the checks were not run)."""
+        return fragile_cells(self.rows, self.checks)
 
 
 def run_regime_sweeps(
@@ -146,3 +153,75 @@ def subharmonic_windows(
         else:
             windows.append((int(value), a, a))
     return windows
+
+
+# -- fragility: the map again under a subset of the report's checks ----------------------------------
+#: The checks each cell of the map is run under (a subset of `robustness.CHECKS`, for cost: the 20-cycle burst
+#: only, one sweep of four times the map's rows): (name, tip amplitude factor, scene keys).
+REGIME_CHECKS: tuple[tuple[str, float, dict[str, Any]], ...] = (
+    ("drive x0.99", 0.99, {}),
+    ("drive x1.01", 1.01, {}),
+    ("dt/2", 1.0, {"solver.dt": 0.5e-9, "output.every": 20}),
+    ("half-step damping velocity", 1.0, {"solver.damping_velocity": "half_step"}),
+)
+
+
+def run_check_sweeps(
+    out: Path,
+    workers: int | None,
+    scheduler: str | None,
+    progress: Callable[[int, int], None] | None,
+    grid: RegimeGrid,
+    effect_set: EffectSet,
+    stem: str,
+) -> tuple[dict[str, list[dict]], int]:
+    """The 20-cycle burst of the map under each of `REGIME_CHECKS`, as one sweep of explicit rows (one Dask start:
+    resumable, out/STEM_checks.parquet beside its sweep file); ({check: rows}, rows run by this call)."""
+    base = load_scene("paper-6").default_solver.dt
+    every = load_scene("paper-6").time_grid().every
+    rows, owner = [], []
+    for name, factor, keys in REGIME_CHECKS:
+        for n in grid.spheres:
+            for a in grid.amplitudes:
+                rows.append({"chain.spheres": n, "horn.drive.amplitude": factor * a,
+                             "solver.dt": keys.get("solver.dt", base), "output.every": keys.get("output.every", every),
+                             "solver.damping_velocity": keys.get("solver.damping_velocity", "predicted")})  # fmt: skip
+                owner.append(name)
+    data: dict[str, Any] = {"scene": "paper-6", "list": rows, "batch": 12}
+    if effect_set.overrides:
+        data["set"] = dict(effect_set.overrides)
+    header = (
+        f"# Regime map of {effect_set.name} under the checks {', '.join(n for n, _, _ in REGIME_CHECKS)} (a cell "
+        "whose locking order one changes is fragile), written by `granchain report`.\n"
+        f"# Rerun or extend: granchain sweep {stem}_checks.sweep.yaml --out {stem}_checks.parquet\n"
+    )
+    write_atomic(out / f"{stem}_checks.sweep.yaml", header + yaml.safe_dump(data, sort_keys=False))
+    sweep = parse_sweep(data)
+    report = run_sweep(sweep, out / f"{stem}_checks.parquet", scheduler=scheduler, workers=workers, progress=progress)
+    if report.interrupted:
+        raise KeyboardInterrupt(f"{out / stem}_checks.parquet keeps its rows done; the same command goes on from there")
+    by_id = {r["row_id"]: r for r in report.rows}
+    checks: dict[str, list[dict]] = {name: [] for name, _, _ in REGIME_CHECKS}
+    for name, r in zip(owner, sweep.rows, strict=True):
+        checks[name].append(by_id.get(row_id({**sweep.fixed, **r}), {"status": "missing"}))
+    return checks, report.ran
+
+
+def fragile_cells(rows: list[dict], checks: Mapping[str, list[dict]]) -> dict[tuple[int, float], list[str]]:
+    """{(spheres, tip amplitude [m]) of the map: ['check: k', ...]} of the cells whose locking order a check changes
+    (a check's rows are matched to the map's by chain and by the rank of their amplitude)."""
+    spheres, amplitudes = axes_of(rows)
+    base = order_grid(rows, "locking_order")
+    fragile: dict[tuple[int, float], list[str]] = {}
+    for name, check_rows in checks.items():
+        if not check_rows:
+            continue
+        other = order_grid(check_rows, "locking_order")
+        if other.shape != base.shape:
+            continue
+        for i, n in enumerate(spheres):
+            for j, a in enumerate(amplitudes):
+                x, y = base[i, j], other[i, j]
+                if not (np.isnan(x) and np.isnan(y)) and x != y:
+                    fragile.setdefault((n, a), []).append(f"{name}: {'-' if np.isnan(y) else int(y)}")
+    return fragile
