@@ -15,7 +15,6 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
-import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,6 +23,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ...physics.scene import Scene, scene_from_dict, scene_source, set_dotted
+from .constraints import Candidate, binding_constraint, train_name, violations
 from .evaluate import evaluate_scenes, full_contacts, measure
 from .target import Target, TargetError, load_target
 
@@ -33,26 +33,6 @@ MARGIN_LEVELS = (-1.0, -0.5, 0.0, 0.5, 1.0)
 VERIFY_METHOD, VERIFY_RTOL, PEAK_AGREEMENT = "dop853", 1.0e-9, 0.05
 DEFAULT_ROUND = 64
 SAMPLERS = ("tpe", "nsga2")
-
-
-@dataclass
-class Candidate:
-    number: int  # the study's trial number
-    params: dict[str, Any]  # scene key -> value
-    metrics: dict[str, Any]
-    violations: dict[str, float]
-
-    @property
-    def meets(self) -> bool:
-        return not self.metrics.get("error") and all(v <= 0 for v in self.violations.values())
-
-    @property
-    def peak(self) -> float:
-        return float(self.metrics.get("peak_output_velocity") or 0.0)
-
-    @property
-    def score(self) -> float:
-        return -self.peak if self.meets else 1.0 + sum(self.violations.values())
 
 
 @dataclass
@@ -105,79 +85,6 @@ class DesignResult:
 
     def design_yaml(self) -> str | None:
         return self.scene.to_yaml() if self.scene else None
-
-
-# -- the target, measured ---------------------------------------------------------------------
-def violations(target: Target, m: dict) -> dict[str, float]:
-    """How far a measurement is from each part of the target (0: met), by the constraint's name."""
-    if m.get("error"):
-        return {"simulation": 1.0}
-    out: dict[str, float] = {}
-    if target.order is not None:
-        k = target.order
-        hits = [m.get("spectral_order") == k, m.get("impulse_order") == k]
-        if target.sustained:
-            hits.append(m.get("sustained_order") == k)
-        out["order"] = 0.0 if m.get("locking_order") == k and all(hits) else 1.0 - 0.5 * sum(hits) / len(hits)
-    else:
-        p = m.get("impulse_period")
-        if p is None or not math.isfinite(p):
-            out["period"] = 1.0
-        else:
-            out["period"] = max(0.0, abs(p - target.period) / target.period - target.period_tolerance)
-    peak = float(m.get("peak_output_velocity") or 0.0)
-    short = 0.0
-    if target.peak_min is not None and target.peak_min > 0:
-        short += max(0.0, (target.peak_min - peak) / target.peak_min)
-    if target.peak_max is not None and target.peak_max > 0:
-        short += max(0.0, (peak - target.peak_max) / target.peak_max)
-    out["peak"] = short
-    if target.elastic:
-        out["elastic"] = max(0.0, max(m.get("contacts", {}).values(), default=0.0) - 1.0)
-    return out
-
-
-def _train(target: Target) -> str:
-    return f"f/{target.order} train" if target.order else f"{target.period * 1e6:.3g} us train"
-
-
-def binding_constraint(target: Target, candidates: list[Candidate]) -> str:
-    """One line naming the constraint that binds: the one that alone stops the candidates meeting the rest."""
-    ran = [c for c in candidates if not c.metrics.get("error")]
-    if not ran:
-        return "simulation: no candidate ran to the end (every one became non-finite or failed its analysis)"
-    names = list(ran[0].violations)
-    alone = {n: [c for c in ran if all(c.violations[o] <= 0 for o in names if o != n)] for n in names}
-    shape = "order" if target.order else "period"
-    if alone.get("elastic"):
-        best = min(alone["elastic"], key=lambda c: c.violations["elastic"])
-        where = max(best.metrics["contacts"], key=best.metrics["contacts"].get)
-        return (
-            f"elastic: every {_train(target)} found with the peak asked ({len(alone['elastic'])} candidates) "
-            f"needs {1 + best.violations['elastic']:.2f}x the yield onset at the {where} contact"
-        )
-    if alone.get("peak"):
-        best = max(alone["peak"], key=lambda c: c.peak)
-        bound = f">= {target.peak_min:g}" if target.peak_min is not None else f"<= {target.peak_max:g}"
-        return (
-            f"peak: the {_train(target)}s found that meet the other constraints ({len(alone['peak'])}) peak at "
-            f"most {best.peak:.3g} m/s; {bound} m/s was asked"
-        )
-    if alone.get(shape):
-        orders: dict[Any, int] = {}
-        for c in alone[shape]:
-            orders[c.metrics.get("locking_order")] = orders.get(c.metrics.get("locking_order"), 0) + 1
-        found = ", ".join(f"{'f/' + str(k) if k else 'none'}: {n}" for k, n in sorted(orders.items(), key=str))
-        return (
-            f"{shape}: no candidate that meets the other constraints shows the {_train(target)} "
-            f"({len(alone[shape])} candidates; locking orders found {found})"
-        )
-    counts = {n: sum(1 for c in ran if c.violations[n] > 0) for n in names}
-    worst = max(counts, key=counts.get)
-    return (
-        f"{worst}: {counts[worst]} of {len(ran)} candidates miss it, and no candidate meets all but one "
-        f"constraint (misses: {', '.join(f'{n} {k}' for n, k in counts.items())})"
-    )
 
 
 # -- the study ----------------------------------------------------------------------------------
@@ -292,15 +199,10 @@ def design(
     import optuna
     from optuna.trial import TrialState
 
-    from ..cluster import check_scheduler, check_workers, close_client, open_client
+    from ..cluster import close_client, open_client
 
     started = time.perf_counter()
-    if not isinstance(target, Target):
-        target = load_target(target, scene)
-    if sampler not in SAMPLERS:
-        raise TargetError("--sampler", sampler, f"must be one of {', '.join(SAMPLERS)}")
-    check_workers(workers)
-    check_scheduler(scheduler)
+    target = _checked(target, scene, sampler, workers, scheduler)
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     url = study or "sqlite:///design.db"
     name = study_name or study_name_of(target, sampler)
@@ -354,6 +256,20 @@ def design(
         _choose(result, base, folder, finalists, verify)
     result.wall_time = time.perf_counter() - started
     return result
+
+
+def _checked(target: Target | str | Path, scene: str | None, sampler: str, workers: int | None,
+             scheduler: str | None) -> Target:  # fmt: skip
+    """The target read (from its file when a path) and the search's options checked, before anything runs."""
+    from ..cluster import check_scheduler, check_workers
+
+    if not isinstance(target, Target):
+        target = load_target(target, scene)
+    if sampler not in SAMPLERS:
+        raise TargetError("--sampler", sampler, f"must be one of {', '.join(SAMPLERS)}")
+    check_workers(workers)
+    check_scheduler(scheduler)
+    return target
 
 
 def _open_study(url: str, name: str, directions: list[str]) -> Any:
@@ -563,7 +479,7 @@ def _binding_after(result: DesignResult, meeting: list, top: list, robust: bool)
         best = max(top, key=lambda c: result.margins[c.number].level)
         m = result.margins[best.number]
         return (
-            f"robustness: the best {_train(target)} found holds for +-{m.amplitude:.0%} drive amplitude and "
+            f"robustness: the best {train_name(target)} found holds for +-{m.amplitude:.0%} drive amplitude and "
             f"+-{m.precompression:.0%} precompression; +-{target.robust_amplitude:.0%} and "
             f"+-{target.robust_precompression:.0%} were asked"
         )
