@@ -83,6 +83,62 @@ def integrate(rig: Rig, duration: float, rate: float) -> tuple[np.ndarray, np.nd
     return t, sol.y[1], sol.y[1 + n + n]
 
 
+# ----------------------------------------------------------------------------- a vibrometer export's artefacts
+
+
+@dataclass(frozen=True)
+class Artefacts:
+    """What a real vibrometer export adds to the rig's velocities (each channel: (input, output)).
+
+    The decoder's band is a 2nd-order Butterworth low-pass at `lowpass` [Hz] (scipy.signal, causal, as an analog
+    filter is), applied to signal and noise at a fine rate (>= 20 MHz, a whole multiple of the record's) before
+    the samples are taken; `noise` [m/s] is the white noise's rms at the record's rate before that filter (the
+    filtered samples' rms is lower; without a filter it is the samples' rms); `offset` [m/s] and `drift` [m/s per s,
+    from the first sample] are added after
+    it. `pretrigger` [s] of samples precede the burst (the rig at rest; the CSV's time starts at -pretrigger).
+    """
+
+    noise: float = 1e-3
+    offset: tuple[float, float] = (0.0, 0.0)
+    drift: tuple[float, float] = (0.0, 0.0)
+    lowpass: float | None = None
+    pretrigger: float = 0.0
+
+
+def lab_channels(rig: Rig, duration: float, rate: float, art: Artefacts, seed: int = 0) -> tuple[np.ndarray, ...]:
+    """(t [s], input [m/s], output [m/s]) of an export at `rate` with the artefacts `art` (see `Artefacts`)."""
+    from scipy.signal import butter, lfilter
+
+    fine = rate * max(1, math.ceil(20e6 / rate))
+    k = int(round(fine / rate))
+    _, tip, out = integrate(rig, duration, fine)
+    pre = int(round(art.pretrigger * rate)) * k
+    rng = np.random.default_rng(seed)
+    channels = []
+    for i, x in enumerate((tip, out)):
+        x = np.concatenate((np.zeros(pre), x))
+        if art.lowpass is None:
+            x = x[::k] + art.noise * rng.standard_normal(len(x[::k]))
+        else:  # the noise's density that of `noise` rms at the record's rate, before the filter
+            b, a = butter(2, art.lowpass, fs=fine)
+            x = lfilter(b, a, x + art.noise * math.sqrt(k) * rng.standard_normal(len(x)))[::k]
+        tk = np.arange(len(x)) / rate
+        channels.append(x + art.offset[i] + art.drift[i] * tk)
+    t = np.arange(len(channels[0])) / rate - pre // k / rate
+    return t, channels[0], channels[1]
+
+
+def write_lab_session(path: Path, rig: Rig, art: Artefacts, duration: float = 300e-6, rate: float = 10.0e6,
+                      seed: int = 0) -> Path:  # fmt: skip
+    """A CSV export like `write_session`'s with the artefacts `art` of a real vibrometer (`lab_channels`)."""
+    t, tip, out = lab_channels(rig, duration, rate, art, seed)
+    with open(path, "w") as f:
+        f.write("time [s],input [m/s],output [m/s]\n")
+        for row in zip(t, tip, out, strict=True):
+            f.write(f"{row[0]:.10e},{row[1]:.10e},{row[2]:.10e}\n")
+    return path
+
+
 def write_session(path: Path, rig: Rig, duration: float = 300e-6, rate: float = 10.0e6, noise: float = 1e-3,
                   seed: int = 0) -> Path:  # fmt: skip
     """A CSV export of the rig: header, time [s], input [m/s], output [m/s], `noise` m/s rms on both channels."""

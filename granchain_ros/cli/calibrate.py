@@ -81,11 +81,11 @@ def _record_and_base(args: argparse.Namespace) -> tuple[Record, Scene]:
 
 
 def _calibrate(args: argparse.Namespace) -> int:
-    from ..analysis.calibration.data import Data, calibration_scene, steps_per_sample
+    from ..analysis.calibration.data import Data, calibration_scene, prepare, steps_per_sample
     from ..analysis.calibration.fit import calibrate
     from ..analysis.calibration.keys import parse_bounds
     from ..io.records import drive_of
-    from ..physics.measured import evaluable_steps
+    from ..physics.measured import SampledDrive, evaluable_steps
 
     record, base = _record_and_base(args)
     bounds = parse_bounds(args.bounds)
@@ -96,7 +96,15 @@ def _calibrate(args: argparse.Namespace) -> int:
     measured = args.drive == "measured"
     if not measured and base.measured is not None:
         raise OptionError("--drive", "model", f"needs a base scene with the model drive; {base.name}'s is measured")
+    notes: list[str] = []
+    prepared = None
+    if "input" in record.channels:
+        check_channels(record)
+        prepared = prepare(record.channels["output"], record.channels["input"], rate, base.drive.frequency)
+        notes = prepared.notes
     drive = drive_of(record) if measured else None
+    if drive is not None and prepared is not None:
+        drive = SampledDrive(prepared.input, drive.sample_rate, drive.start, drive.source)
     # The longest window: every data sample compared must have its model sample (and, measured, its drive).
     probe = calibration_scene(base, rate, 1.0 / rate, None)
     per_sample = steps_per_sample(probe, rate)
@@ -114,8 +122,12 @@ def _calibrate(args: argparse.Namespace) -> int:
         if samples < 2:
             raise OptionError("--window", args.window, f"holds fewer than 2 samples at {rate:g} Hz")
     scene = calibration_scene(base, rate, samples / rate, drive)
-    data = Data(record.channels["output"][: samples + 1], rate,
-                input=record.channels["input"][: samples + 1] if "input" in record.channels else None)  # fmt: skip
+    if prepared is not None:
+        data = Data(record.channels["output"][: samples + 1], rate, input=prepared.input[: samples + 1],
+                    output_model=prepared.output_model, input_model=prepared.input_model,
+                    input_level=prepared.input_level, frequency=base.drive.frequency)  # fmt: skip
+    else:
+        data = Data(record.channels["output"][: samples + 1], rate, frequency=base.drive.frequency)
     say = _status()
     print(f"record {record.path}: {record.samples} samples at {rate:g} Hz, channels {', '.join(record.channels)}; "
           f"base scene {base.name}, drive {args.drive}")  # fmt: skip
@@ -127,8 +139,11 @@ def _calibrate(args: argparse.Namespace) -> int:
 
             client, cluster = open_client(args.scheduler, args.workers or (os.cpu_count() or 1))
             global_evaluate = _dask_evaluator(client)
-        result = calibrate(scene, args.fit, data, bounds=bounds, landscape=bool(args.report), progress=say,
-                           global_evaluate=global_evaluate)  # fmt: skip
+        try:
+            result = calibrate(scene, args.fit, data, bounds=bounds, landscape=bool(args.report), progress=say,
+                               global_evaluate=global_evaluate)  # fmt: skip
+        except FileError as exc:
+            raise FileError(f"{record.path}: {exc}") from None
     finally:
         if client is not None:
             from ..studies.cluster import close_client
@@ -137,20 +152,50 @@ def _calibrate(args: argparse.Namespace) -> int:
     say(None)
     for line in result.lines():
         print(line)
+    for note in notes:
+        print(f"note: {note}", file=sys.stderr)
     for warning in result.warnings:
         print(f"warning: {warning}", file=sys.stderr)
+    undetermined = result.undetermined
     if args.out:
         text = calibrated_yaml(result, base, record, args, drive, most / rate)
         from ..base.outputs import write_atomic
 
-        write_atomic(args.out, text)
-        print(f"wrote {args.out} (granchain simulate {args.out} reproduces the twin's output)")
+        out = undetermined_path(args.out) if undetermined else args.out
+        write_atomic(out, text)
+        if undetermined:
+            print(f"wrote {out}, not {args.out}: {', '.join(undetermined)} undetermined (the scene holds the "
+                  "model's best compromise, not a calibration)")  # fmt: skip
+        else:
+            print(f"wrote {args.out} (granchain simulate {args.out} reproduces the twin's output)")
     if args.report:
         from ..viz.twin_figures import calibration_figures
 
         for path in calibration_figures(result, args.report):
             print(f"wrote {path}")
+    if undetermined:
+        print(f"calibrate: {', '.join(undetermined)} undetermined by this record (exit 1)", file=sys.stderr)
+        return 1
     return 0
+
+
+def undetermined_path(out: str) -> str:
+    """CALIBRATED.yaml -> CALIBRATED.undetermined.yaml: where a fit that leaves a key undetermined writes its scene."""
+    path = Path(out)
+    return str(path.with_name(f"{path.stem}.undetermined{path.suffix}"))
+
+
+def check_channels(record: Record) -> None:
+    """A record whose channels cannot determine anything is refused with one line: non-finite or flat samples."""
+    import numpy as np
+
+    for name, x in record.channels.items():
+        bad = int(np.count_nonzero(~np.isfinite(x)))
+        if bad:
+            raise FileError(f"{record.path}: the {name} channel has {bad} non-finite samples (NaN or Inf)")
+        if len(x) and float(np.ptp(x)) == 0.0:
+            raise FileError(f"{record.path}: the {name} channel is flat (every sample {float(x[0]):g} m/s): it "
+                            "cannot determine the keys")  # fmt: skip
 
 
 def _dask_evaluator(client: Any) -> Any:
@@ -236,6 +281,29 @@ def calibrated_yaml(result: Calibration, base: Scene, record: Record, args: argp
             "after": result.residual_after,
             "noise_floor": result.noise_floor,
         },  # fmt: skip
+        "noise_floor_method": result.noise_method,
+        "levels": {
+            level.channel: {
+                "offset": level.offset,
+                "offset_sigma": level.offset_sigma,
+                "drift": level.drift,
+                "drift_sigma": level.drift_sigma,
+                "method": level.method,
+            }
+            for level in result.levels
+        },  # fmt: skip
+        **(
+            {
+                "misfit_test": {
+                    "ljung_box_q": result.misfit.q,
+                    "p": result.misfit.p,
+                    "flagged": result.misfit.flagged,
+                    "looks_like": list(result.misfit.looks_like),
+                }
+            }
+            if result.misfit
+            else {}
+        ),  # fmt: skip
         "evaluations": result.evaluations,
         "wall_time": round(result.wall_time, 3),
         "warnings": list(result.warnings),

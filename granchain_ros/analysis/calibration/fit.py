@@ -3,19 +3,31 @@ uncertainty at the optimum (the method is described in the package's text)."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from ...base.errors import FileError
 from ...physics.scene import Scene
 from .data import Data, first_arrival
 from .grid import global_starts, misfit_landscape
 from .keys import fit_keys, scene_value
+from .levels import output_level
+from .misfit import MisfitTest, misfit_test
 from .model import Evaluator, Model, jacobian, local_evaluator, local_fit
+from .noise import Noise
 from .result import Calibration
-from .uncertainty import COVARIANCE_STEP, INPUT_REFITS, covariance, input_noise_scatter, key_uncertainties
+from .uncertainty import (
+    COVARIANCE_LAGS,
+    COVARIANCE_STEP,
+    INPUT_REFITS,
+    covariance,
+    input_noise_scatter,
+    key_uncertainties,  # fmt: skip
+)
 
 #: Growth of the window from one continuation stage to the next.
 GROWTH = 1.4
@@ -27,10 +39,6 @@ FIRST_WINDOW_PERIODS = 2.0
 
 #: Residual rms / noise floor on the part a continuation stage adds above which the model no longer follows the record.
 FOLLOW_RATIO = 2.0
-
-
-#: Residual rms / noise floor after the fit above which the fit is a warning.
-WARN_RATIO = 3.0
 
 
 def calibrate(
@@ -56,6 +64,9 @@ def calibrate(
         raise ValueError(f"the scene's output interval {base.output_interval:g} s is not the data's 1/{data.rate:g} Hz")
     keys = fit_keys(base, names, bounds)
     compare_input = base.measured is None and data.input is not None
+    _check_data(data, base.drive.frequency)
+    if compare_input and data.step > 1:  # the model drive compares the input channel too, at the record's rate
+        data = dataclasses.replace(data, decimate=False)
     model = Model(base, keys, data, evaluate, compare_input)
     full = window if window is not None else (len(data.output) - 1) / data.rate
     full = min(full, (len(data.output) - 1) / data.rate)
@@ -81,23 +92,38 @@ def calibrate(
     r = model.residuals([x_fit], full)[0]
     jac = jacobian(model, x_fit, lo, hi, full, COVARIANCE_STEP)
     n_out = model.samples(full)
-    residual_after = float(np.sqrt(np.mean((r[:n_out] * data.output_noise) ** 2)))
+    floor, floor_method = _refined_floor(data, r[:n_out], compare_input)
+    scale = (
+        floor / data.compare_model.rms
+    )  # the residuals' unit, the noise rms estimated before the fit, over the refined
     r_start = model.residuals([start_x], full)[0]
-    residual_before = float(np.sqrt(np.mean((r_start[:n_out] * data.output_noise) ** 2)))
-    cov_jacobian = covariance(jac, r)
+    residual_before = float(np.sqrt(np.mean((r_start[:n_out] * data.compare_model.rms) ** 2)))
+    residual_after = float(np.sqrt(np.mean((r[:n_out] * data.compare_model.rms) ** 2)))
+    noise = data.compare_model
+    rho = noise.autocorrelation(COVARIANCE_LAGS) if noise is not None and len(noise.ar) > 1 else None
+    cov_jacobian = covariance(jac, rho, n_out) * scale**2
     cov_input = np.zeros_like(cov_jacobian)
+    effects: list[np.ndarray] | None = None
     if base.measured is not None and math.isfinite(data.input_noise) and data.input_noise > 0:
         say(f"input-noise refits: {INPUT_REFITS} on {full * 1e6:.1f} us")
-        cov_input = input_noise_scatter(model, x_fit, lo, hi, full)
+        cov_input, effects = input_noise_scatter(model, x_fit, lo, hi, full)
     fitted, correlation = key_uncertainties(keys, start_x, x_fit, cov_jacobian, cov_input, lo, hi)
     scene = model.scene(x_fit, full)
-    model_output = data.output[:n_out] + r[:n_out] * data.output_noise
-    warnings = _warnings(windows, stage, residual_after / data.output_noise)
+    raw = data.compared(model.evaluate([scene])[0].output[: model.record_samples(full)])[:n_out]
+    model_output = data.compare[:n_out] + r[:n_out] * data.compare_model.rms
+    levels = [data.input_level] if data.input_level is not None else []
+    levels.append(output_level(data.compare[:n_out] - raw, data.compare_rate, _scaled(noise, floor)))
+    misfit = None
+    if noise is not None:
+        misfit = misfit_test(r[:n_out] / scale, noise, data.compare_rate, base.drive.frequency,
+                             [e / scale for e in effects] if effects else None)  # fmt: skip
+    warnings = _warnings(windows, stage, misfit)
     result = Calibration(
         keys=fitted, correlation=correlation, scene=scene, window=full, windows=followed,
-        residual_before=residual_before, residual_after=residual_after, noise_floor=data.output_noise,
-        evaluations=0, wall_time=0.0, model_output=model_output, data_output=data.output[:n_out].copy(),
-        rate=data.rate, starts_tried=len(starts), warnings=warnings,
+        residual_before=residual_before, residual_after=residual_after, noise_floor=floor,
+        evaluations=0, wall_time=0.0, model_output=model_output, data_output=data.compare[:n_out].copy(),
+        rate=data.compare_rate, starts_tried=len(starts), warnings=warnings, noise_method=floor_method, levels=levels,
+        misfit=misfit,
     )  # fmt: skip
     if landscape and len(keys) >= 2:
         say("misfit landscape over the two most correlated keys")
@@ -107,9 +133,40 @@ def calibrate(
     return result
 
 
-def _warnings(windows: list[float], stage: int, ratio: float) -> list[str]:
+#: Output samples over the quiet start's above which the floor is refined from the fitted residual (white noise).
+REFINE_RATIO = 10
+
+
+def _refined_floor(data: Data, r: np.ndarray, compare_input: bool) -> tuple[float, str]:
+    """The compared output's noise rms and how it was estimated: the quiet start's (`noise.estimate_noise`), or, on
+    a fitted window `REFINE_RATIO` x longer than the quiet start, 1.4826 x the median absolute deviation of the
+    fitted residual's first differences / sqrt(2 (1 - rho_1)) with rho_1 the noise's lag-1 correlation (the
+    differences keep the noise and drop most of the slow part a clattering chain's sensitivity to the drive's
+    noise leaves; the median ignores the sharp impulses)."""
+    noise = data.compare_model
+    method = noise.method
+    if data.step > 1:
+        method += f" (the output anti-aliased and compared at {data.compare_rate / 1e6:.4g} MHz)"
+    if compare_input or not noise.quiet or len(r) < REFINE_RATIO * noise.quiet:
+        return noise.rms, method
+    rho = float(noise.autocorrelation(1)[1])
+    d = np.diff(r * noise.rms)
+    floor = 1.4826 * float(np.median(np.abs(d - np.median(d)))) / math.sqrt(2.0 * (1.0 - rho))
+    if not floor > 0:
+        return noise.rms, method
+    return floor, (f"MAD of the fitted residual's differences over {len(r)} samples / sqrt(2 (1 - rho_1)), rho_1 "
+                   f"= {rho:.3f} from the colour of the quiet start's noise: {method}")  # fmt: skip
+
+
+def _scaled(noise: Noise | None, rms: float) -> Noise:
+    if noise is None:
+        return Noise(rms, "given")
+    return Noise(rms, noise.method, noise.ar, noise.quiet, noise.level, noise.level_sigma)
+
+
+def _warnings(windows: list[float], stage: int, misfit: MisfitTest | None) -> list[str]:
     """What the fit warns of: a twin that follows the record for only the first `stage` + 1 of the `windows` [s], and
-    a residual `ratio` x the noise floor above `WARN_RATIO`."""
+    a residual that the misfit test finds is not noise."""
     full = windows[stage]
     warnings = []
     if stage < len(windows) - 1:
@@ -118,10 +175,8 @@ def _warnings(windows: list[float], stage: int, ratio: float) -> list[str]:
                         f"{FOLLOW_RATIO:g} x the noise floor, so the fit uses the first {full * 1e6:.1f} us "
                         "(a clattering chain is sensitive: the input channel's noise, which drives the model, moves "
                         "the impulses more and more as time goes on)")  # fmt: skip
-    if ratio > WARN_RATIO:
-        warnings.append(f"the residual after the fit is {ratio:.1f} x the noise floor (more than {WARN_RATIO:g} x): "
-                        "the model is missing something (an effect, a key not fitted, a drive it does not "
-                        "reproduce); the fitted values describe the model's best compromise, not the rig")  # fmt: skip
+    if misfit is not None and misfit.flagged:
+        warnings.append(misfit.warning())
     return warnings
 
 
@@ -151,7 +206,7 @@ def _continuation(model: Model, x0: np.ndarray, lo: np.ndarray, hi: np.ndarray, 
 
 def _windows(data: Data, frequency: float, full: float) -> list[float]:
     """The continuation windows [s]: the first impulses + `FIRST_WINDOW_PERIODS` periods, x `GROWTH`, to full."""
-    arrival = first_arrival(data.output, data.output_noise)
+    arrival = first_arrival(data.output - data.output_baseline, data.output_noise)
     if arrival is None:
         return [full]
     w = arrival / data.rate + FIRST_WINDOW_PERIODS / frequency
@@ -160,3 +215,28 @@ def _windows(data: Data, frequency: float, full: float) -> list[float]:
         windows.append(round(w * data.rate) / data.rate)
         w *= GROWTH
     return windows + [full]
+
+
+#: Drive periods a record must cover to be fitted.
+MIN_PERIODS = 3.0
+
+
+def _check_data(data: Data, frequency: float) -> None:
+    """A record that cannot determine the keys is refused (FileError, one line): a flat channel, fewer than
+    `MIN_PERIODS` drive periods, non-finite samples or a noise floor that cannot be estimated."""
+    channels = [("output", data.output)] + ([("input", data.input)] if data.input is not None else [])
+    for name, x in channels:
+        bad = int(np.count_nonzero(~np.isfinite(x)))
+        if bad:
+            raise FileError(f"the {name} channel has {bad} non-finite samples (NaN or Inf): nothing can be fitted")
+        if len(x) and float(np.ptp(x)) == 0.0:
+            raise FileError(f"the {name} channel is flat (every sample {float(x[0]):g} m/s): it cannot determine the "
+                            "keys")  # fmt: skip
+    span = (len(data.output) - 1) / data.rate
+    if span < MIN_PERIODS / frequency:
+        raise FileError(f"the record covers {span * 1e6:.3g} us, fewer than {MIN_PERIODS:g} drive periods "
+                        f"({MIN_PERIODS / frequency * 1e6:.3g} us at {frequency / 1e3:g} kHz): it cannot determine "
+                        "the keys")  # fmt: skip
+    if not (math.isfinite(data.output_noise) and data.output_noise > 0):
+        raise FileError(f"the output channel's noise floor cannot be estimated ({data.output_noise!r} m/s from "
+                        f"{len(data.output)} samples): the residuals could not be weighted")  # fmt: skip

@@ -11,6 +11,7 @@ from ...physics.batch import BatchOutput, simulate_batch
 from ...physics.scene import Scene
 from .data import Data
 from .keys import FitKey
+from .levels import LineProjector
 
 #: Relative step of the central differences (of the value, or of the bound range for linear keys).
 DIFF_STEP = 1.0e-3
@@ -43,25 +44,35 @@ class Model:
         self.compare_input = compare_input
         self.evaluations = 0
         self.dt_out = base.output_interval
+        self.project = LineProjector(data.compare_rate)  # the output's offset and drift: fitted by projection
 
     def scene(self, x: np.ndarray, window: float) -> Scene:
         values = {k.name: k.value(float(xi)) for k, xi in zip(self.keys, x, strict=True)}
         return self.base.replaced({**values, "duration": window})
 
     def samples(self, window: float) -> int:
+        """Output samples compared over `window` [s] (at the data's compared rate)."""
+        return int(round(window * self.data.rate)) // self.data.step + 1
+
+    def record_samples(self, window: float) -> int:
         return int(round(window * self.data.rate)) + 1
 
     def residuals(self, xs: list[np.ndarray], window: float) -> list[np.ndarray]:
-        """Residuals (model - data) / noise of each point, over `window` [s]; non-finite runs get a large constant."""
+        """Residuals (model - data) / noise of each point, over `window` [s]; non-finite runs get a large constant.
+
+        The output part has its least-squares line removed: the output channel's offset and drift, nuisance
+        parameters fitted with the keys (variable projection)."""
         scenes = [self.scene(x, window) for x in xs]
         outputs = self.evaluate(scenes)
         self.evaluations += len(scenes)
-        n = self.samples(window)
+        n, full = self.samples(window), self.record_samples(window)
+        d = self.data
         result = []
         for out in outputs:
-            parts = [(out.output[:n] - self.data.output[:n]) / self.data.output_noise]
+            compared = d.compared(out.output[:full])[:n]
+            parts = [self.project((compared - d.compare[:n]) / d.compare_model.rms)]
             if self.compare_input:
-                parts.append((out.horn_v[:n] - self.data.input[:n]) / self.data.input_noise)
+                parts.append((out.horn_v[:full] - d.input[:full]) / d.input_noise)
             r = np.concatenate(parts)
             if not (out.finite and np.isfinite(r).all()):
                 r = np.full_like(r, 1.0e6)

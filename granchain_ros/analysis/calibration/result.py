@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ...physics.scene import Scene
+from .levels import Level
+from .misfit import MisfitTest
 
 
 @dataclass
@@ -61,6 +63,13 @@ class Calibration:
     starts_tried: int = 0
     warnings: list[str] = field(default_factory=list)
     landscape: Landscape | None = None
+    noise_method: str = ""  # how the output's noise floor was estimated
+    levels: list[Level] = field(default_factory=list)  # each channel's offset and drift, removed or fitted
+    misfit: MisfitTest | None = None
+
+    @property
+    def undetermined(self) -> list[str]:
+        return [k.name for k in self.keys if k.undetermined]
 
     @property
     def residual(self) -> np.ndarray:
@@ -78,9 +87,11 @@ class Calibration:
             for k, row in zip(self.keys, self.correlation, strict=True):
                 out.append(f"    {k.name:{width}s} " + " ".join(f"{c:+6.3f}" for c in row))
         ratio = self.residual_after / self.noise_floor
+        out += ["  " + level.line() for level in self.levels]
         out.append(f"  residual rms {self.residual_before:.4g} m/s before, {self.residual_after:.4g} m/s after "
-                   f"({ratio:.2f} x the noise floor {self.noise_floor:.3g} m/s: pre-trigger samples or the output "
-                   "channel's spectrum above fs/4, the smaller)")  # fmt: skip
+                   f"({ratio:.2f} x the noise floor {self.noise_floor:.3g} m/s: {self.noise_method})")  # fmt: skip
+        if self.misfit is not None:
+            out.append("  " + self.misfit.line())
         out.append(f"  {self.evaluations} model evaluations ({self.starts_tried} local starts) in "
                    f"{self.wall_time:.1f} s")  # fmt: skip
         return out

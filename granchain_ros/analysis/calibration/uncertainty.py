@@ -37,15 +37,32 @@ INPUT_REFITS = 24
 INPUT_REFIT_SEED = 20160630
 
 
-def covariance(jac: np.ndarray, r: np.ndarray) -> np.ndarray:
-    """s^2 (J^T J)^-1 in x, s^2 = sum r^2 / (n - p); directions the data do not see get infinite variance."""
+#: Lags of the output noise's autocorrelation the covariance takes in (a decoder's low-pass correlates neighbours).
+COVARIANCE_LAGS = 32
+
+
+def covariance(jac: np.ndarray, rho: np.ndarray | None = None, n_out: int | None = None) -> np.ndarray:
+    """The covariance in x of the output noise's part: (J^T J)^-1 J^T R J (J^T J)^-1 with R the noise's correlation
+    over the first `n_out` rows (`rho`: its autocorrelation, rho[0] = 1; None: white, (J^T J)^-1).
+
+    The residuals are in units of each channel's noise rms, which is estimated from the record (not from the
+    residual: that holds the input channel's noise too, which the refits account for); directions the data do not
+    see get infinite variance."""
     n, p = jac.shape
-    s2 = float(r @ r) / max(1, n - p)
     u, sv, vt = np.linalg.svd(jac, full_matrices=False)
     with np.errstate(divide="ignore"):
         inverse = np.where(sv > sv.max() * 1e-12, 1.0 / sv**2, np.inf) if sv.max() > 0 else np.full(p, np.inf)
-    cov = (vt.T * inverse) @ vt if np.isfinite(inverse).all() else _singular_cov(vt, inverse)
-    return s2 * cov
+    if not np.isfinite(inverse).all():
+        return _singular_cov(vt, inverse)
+    bread = (vt.T * inverse) @ vt
+    if rho is None or len(rho) < 2:
+        return bread
+    j = jac[: n_out or n]
+    meat = jac.T @ jac
+    for k in range(1, min(len(rho), len(j))):
+        cross = j[:-k].T @ j[k:]
+        meat += rho[k] * (cross + cross.T)
+    return bread @ meat @ bread
 
 
 def _singular_cov(vt: np.ndarray, inverse: np.ndarray) -> np.ndarray:
@@ -58,25 +75,40 @@ def _singular_cov(vt: np.ndarray, inverse: np.ndarray) -> np.ndarray:
     return cov
 
 
-def input_noise_scatter(model: Model, x: np.ndarray, lo: np.ndarray, hi: np.ndarray, window: float) -> np.ndarray:
-    """Covariance in x of the fit that the input channel's noise causes, from `INPUT_REFITS` refits.
+def input_noise_scatter(model: Model, x: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+                        window: float) -> tuple[np.ndarray, list[np.ndarray]]:  # fmt: skip
+    """Covariance in x of the fit that the input channel's noise causes, from `INPUT_REFITS` refits, and each refit's
+    output minus the fit's over `window` (in units of the output's noise rms: the misfit test's nulls).
 
     The measured drive is the input channel, noise included, so its noise moves the fitted
     values as the output's does. Each refit drives the model with the input channel plus
-    another white noise at the channel's floor (as large as the one the record already holds)
+    another draw of the channel's noise (its level and colour; with its own offset and drift,
+    estimated as the record's were, removed, so the offset's uncertainty is in the scatter too)
     and fits again from `x`; to first order the refits scatter as the fit itself does.
     """
+    from .levels import ramp, without_ramp
+
     drive = model.base.sampled_drive
+    data = model.data
     rng = np.random.default_rng(INPUT_REFIT_SEED)
-    xs = []
+    r0 = model.residuals([x], window)[0]
+    n = model.samples(window)
+    xs, effects = [], []
     for _ in range(INPUT_REFITS):
-        noise = model.data.input_noise * rng.standard_normal(drive.samples)
+        if data.input_model is not None:
+            noise = data.input_model.sample(rng, drive.samples)
+        else:
+            noise = data.input_noise * rng.standard_normal(drive.samples)
+        if data.input_level is not None and math.isfinite(data.frequency):
+            noise = without_ramp(noise, drive.sample_rate, *ramp(noise, drive.sample_rate, data.frequency))
         perturbed = model.base.with_samples(SampledDrive(drive.velocity + noise, drive.sample_rate, drive.start,
                                                          drive.source))  # fmt: skip
-        refit = Model(perturbed, model.keys, model.data, model.evaluate, model.compare_input)
-        xs.append(local_fit(refit, x, lo, hi, window)[0])
+        refit = Model(perturbed, model.keys, data, model.evaluate, model.compare_input)
+        xj, _, rj = local_fit(refit, x, lo, hi, window)
+        xs.append(xj)
+        effects.append(np.asarray(rj[:n]) - r0[:n])
         model.evaluations += refit.evaluations
-    return np.atleast_2d(np.cov(np.array(xs), rowvar=False))
+    return np.atleast_2d(np.cov(np.array(xs), rowvar=False)), effects
 
 
 def key_uncertainties(

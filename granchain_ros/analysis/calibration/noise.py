@@ -1,0 +1,191 @@
+"""A channel's noise: its level and colour (`Noise`), estimated robustly from the samples before the channel first
+leaves its starting level (the quiet start: pre-trigger samples, or the last sphere at rest before the first
+impulse reaches it), else from the spectrum above fs/4.
+
+The level is the rms of one sample (what a residual is weighted by): 1.4826 x the median absolute deviation of
+the quiet start after a straight line is removed (an offset and a drift do not enter it, an outlier hardly does).
+The colour is an AR(p) model fitted to the same samples (Yule-Walker): a decoder's low-pass makes neighbouring
+samples correlated, and the misfit test whitens residuals with this model, the uncertainty takes the correlation
+into the covariance, and the input-noise refits draw noise of this colour. Without a quiet start the level is the
+periodogram's mean above fs/4 (white assumed there), and a channel may borrow another channel's colour (the two
+channels of one vibrometer pass the same decoder band).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+#: Fewest quiet samples a level and colour are estimated from.
+QUIET_SAMPLES = 48
+
+#: Samples of the moving average that finds where a record first leaves its starting level.
+SMOOTHING = 16
+
+#: Share of the detected quiet start kept, and the largest ratio of its halves' robust scales (a quiet start is
+#: noise: stationary).
+QUIET_KEPT = 0.75
+QUIET_STATIONARY = 3.0
+
+#: A channel that borrows another's colour (the input) takes its own quiet start only if its robust scale is
+#: within this factor of the channel's spectral level above fs/4: a tip already moving at the first sample (no
+#: pre-trigger) looks quiet to the moving average for a few microseconds, and is far above that level.
+QUIET_CONSISTENT = 2.0
+
+#: Highest AR order of the colour model (a 2nd-order low-pass is ARMA(2, 2): a few more AR terms stand for it).
+AR_ORDER = 8
+
+#: Taps of the colour model's impulse response used for its autocorrelation and long-run variance.
+IMPULSE_TAPS = 256
+
+
+@dataclass
+class Noise:
+    """rms [m/s] of one sample, the AR whitening filter `ar` (ar[0] = 1), how it was estimated."""
+
+    rms: float
+    method: str
+    ar: np.ndarray = field(default_factory=lambda: np.ones(1))
+    quiet: int = 0  # samples of the quiet start (0: none)
+    level: float = float("nan")  # m/s, mean of the quiet start
+    level_sigma: float = float("nan")  # m/s, its standard error (the colour's long-run variance)
+
+    @property
+    def impulse(self) -> np.ndarray:
+        """Impulse response of 1 / A(z), normalised to unit rms of its output for unit-variance innovations."""
+        from scipy.signal import lfilter
+
+        x = np.zeros(IMPULSE_TAPS)
+        x[0] = 1.0
+        h = lfilter([1.0], self.ar, x)
+        return h / math.sqrt(float(h @ h))
+
+    def autocorrelation(self, lags: int) -> np.ndarray:
+        """rho_0 .. rho_lags of the noise (rho_0 = 1)."""
+        h = self.impulse
+        return np.array([float(h[: len(h) - k] @ h[k:]) for k in range(lags + 1)])
+
+    @property
+    def long_run(self) -> float:
+        """Variance of a long mean / (rms^2 / n): 1 for white noise, (sum h)^2 / sum h^2."""
+        return float(np.sum(self.impulse) ** 2)
+
+    def sample(self, rng: np.random.Generator, n: int) -> np.ndarray:
+        """A realisation [m/s] of n samples of this noise."""
+        from scipy.signal import lfilter
+
+        burn = IMPULSE_TAPS
+        x = lfilter(self.impulse, [1.0], rng.standard_normal(n + burn))[burn:]
+        return self.rms * x
+
+    def whiten(self, x: np.ndarray) -> np.ndarray:
+        """`x` in units of this noise's rms, filtered by A(z) and scaled so that the noise itself comes out white with
+        unit variance (the first len(ar) - 1 samples dropped: the filter's start)."""
+        from scipy.signal import lfilter
+
+        scale = 1.0 / abs(self.impulse[0])  # sqrt(sum h^2) of 1 / A(z)'s impulse response, which starts at 1
+        return (lfilter(self.ar, [1.0], np.asarray(x, dtype=float)) * scale)[len(self.ar) - 1 :]
+
+    def line(self) -> str:
+        return f"{self.rms:.3g} m/s rms ({self.method})"
+
+
+def quiet_start(x: np.ndarray) -> int:
+    """Samples before a `SMOOTHING`-sample moving average of `x` first leaves the starting level by 1.5 x the robust
+    scale of the first `QUIET_SAMPLES` (their median absolute deviation) x sqrt((1 + rho) / (1 - rho)), rho their
+    lag-1 correlation (coloured noise: an average of correlated samples scatters more than sigma / 4); 0 when
+    fewer than `QUIET_SAMPLES`, or when the stretch is not stationary."""
+    head = x[:QUIET_SAMPLES]  # the first arrival may come early: a short head
+    scale = 1.4826 * float(np.median(np.abs(head - np.median(head))))
+    if not scale > 0:
+        return 0
+    smooth = np.convolve(x - float(np.median(head)), np.full(SMOOTHING, 1.0 / SMOOTHING), mode="valid")
+    d = head - head.mean()
+    rho = float(d[:-1] @ d[1:]) / float(d @ d) if float(d @ d) > 0 else 0.0
+    g = min(float(SMOOTHING), max(1.0, (1 + rho) / (1 - rho) if rho < 1 else float(SMOOTHING)))
+    away = np.flatnonzero(np.abs(smooth) > 1.5 * scale * math.sqrt(g))  # coloured: the average scatters more
+    end = int(away[0]) if len(away) else len(x)
+    end = int(QUIET_KEPT * end)  # the last part may hold the first arrival's foot, below the threshold
+    if end < QUIET_SAMPLES:
+        return 0
+    halves = [1.4826 * float(np.median(np.abs(q - np.median(q)))) for q in np.array_split(x[:end], 2)]
+    return end if min(halves) > 0 and max(halves) < QUIET_STATIONARY * min(halves) else 0
+
+
+def _detrended(x: np.ndarray) -> np.ndarray:
+    t = np.arange(len(x), dtype=float)
+    a = np.stack([np.ones_like(t), t], axis=1)
+    return x - a @ np.linalg.lstsq(a, x, rcond=None)[0]
+
+
+def yule_walker(x: np.ndarray, order: int) -> np.ndarray:
+    """AR coefficients [1, -phi_1 .. -phi_p] of `x` by Yule-Walker, p <= `order` chosen by Schwarz's criterion (white
+    noise gets p = 0: no colour read into a short stretch)."""
+    from scipy.linalg import solve_toeplitz
+
+    x = x - x.mean()
+    n = len(x)
+    r = np.array([float(x[: n - k] @ x[k:]) / n for k in range(order + 1)])
+    if not r[0] > 0:
+        return np.ones(1)
+    best, best_bic = np.ones(1), n * math.log(r[0])
+    for p in range(1, order + 1):
+        phi = solve_toeplitz(r[:p], r[1 : p + 1])
+        innovation = r[0] - float(phi @ r[1 : p + 1])
+        if not innovation > 0:
+            break
+        bic = n * math.log(innovation) + math.log(n) * p  # Schwarz's penalty: colour only where it is clear
+        if bic < best_bic:
+            best, best_bic = np.concatenate(([1.0], -phi)), bic
+    return best
+
+
+def spectral_level(x: np.ndarray, sample_rate: float) -> float:
+    """sqrt of the Hann periodogram's mean above fs/4, normalised so white noise of rms s gives s."""
+    w = np.hanning(len(x))
+    spectrum = np.abs(np.fft.rfft((x - x.mean()) * w)) ** 2 / float(w @ w)
+    f = np.fft.rfftfreq(len(x), 1.0 / sample_rate)
+    band = (f >= sample_rate / 4) & (f < sample_rate / 2)
+    return float(math.sqrt(np.mean(spectrum[band]))) if band.any() else float("nan")
+
+
+def _model_band_level(ar: np.ndarray) -> float:
+    """sqrt of the mean PSD above fs/4 of unit-rms noise of colour `ar` (white: 1)."""
+    h = Noise(1.0, "", ar).impulse
+    spectrum = np.abs(np.fft.rfft(h, 4096)) ** 2
+    band = spectrum[len(spectrum) // 2 :]
+    return float(math.sqrt(np.mean(band)))
+
+
+def estimate_noise(x: np.ndarray, sample_rate: float, colour: Noise | None = None) -> Noise:
+    """The noise of channel `x` (see the module text); `colour`: another channel's, borrowed without a quiet start."""
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    if len(x) < 32:
+        return Noise(float("nan"), f"{len(x)} samples: too few to estimate")
+    quiet = quiet_start(x)
+    if quiet and colour is not None:
+        head = _detrended(x[:quiet])
+        if 1.4826 * float(np.median(np.abs(head - np.median(head)))) > QUIET_CONSISTENT * spectral_level(
+            x, sample_rate
+        ):
+            quiet = 0
+    if quiet:
+        seg = _detrended(x[:quiet])
+        rms = 1.4826 * float(np.median(np.abs(seg - np.median(seg))))
+        order = int(min(AR_ORDER, quiet // 16))
+        ar = yule_walker(seg, order) if order else np.ones(1)
+        noise = Noise(rms, f"MAD of the {quiet} quiet samples before the channel leaves its starting level "
+                      f"({quiet / sample_rate * 1e6:.1f} us), a line removed; colour AR({len(ar) - 1})",
+                      ar, quiet)  # fmt: skip
+        noise.level = float(np.mean(x[:quiet]))
+        noise.level_sigma = rms * math.sqrt(noise.long_run / quiet)
+        return noise
+    band = spectral_level(x, sample_rate)
+    if colour is not None and len(colour.ar) > 1:
+        h_rms = 1.0 / _model_band_level(colour.ar)  # the band level of unit-rms noise of that colour is 1 / h_rms
+        return Noise(band * h_rms, "no quiet start: the spectrum above fs/4, with the output channel's colour",
+                     colour.ar.copy())  # fmt: skip
+    return Noise(band, "no quiet start: the spectrum above fs/4 (white assumed)")

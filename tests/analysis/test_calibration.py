@@ -1,0 +1,212 @@
+"""Lab-grade calibration (issue 23, items 1-3): offsets and drift, the noise's level and colour, refusals, the misfit
+test, and the sigmas' coverage (`hard`). The sessions are written by tests/independent_rig.py (its `Artefacts`).
+
+The default tests here are arrays checked against hand calculations, and one short calibration (about 20 s on
+the 2 shared cores); the coverage and the goal's sessions are `hard` (docs/twin.md gives their figures).
+"""
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+sys.path.insert(0, str(Path(__file__).parents[1]))
+from independent_rig import Artefacts, Rig, write_lab_session  # noqa: E402
+
+from granchain_ros.analysis.calibration.levels import LineProjector, input_level, ramp  # noqa: E402
+from granchain_ros.analysis.calibration.misfit import FALSE_ALARM, misfit_test  # noqa: E402
+from granchain_ros.analysis.calibration.noise import estimate_noise  # noqa: E402
+from granchain_ros.cli import main  # noqa: E402
+
+RATE = 10.0e6
+F = 73.0e3
+
+
+def _tip(n: int, rate: float = RATE, amplitude: float = 2e-6, q: float = 30.0) -> np.ndarray:
+    """A resonant horn's tip velocity driven from rest at resonance: x = -A cos(wt) (1 - e^(-t/tau)), by hand."""
+    t = np.arange(n) / rate
+    w = 2 * math.pi * F
+    tau = 2 * q / w
+    x = -amplitude * np.cos(w * t) * (1 - np.exp(-t / tau))
+    return np.gradient(x, t)
+
+
+def _quiet_then_signal(noise: np.ndarray, quiet: int) -> np.ndarray:
+    x = noise.copy()
+    t = np.arange(len(x) - quiet) / RATE
+    x[quiet:] += 0.05 * np.sin(2 * math.pi * F * t) * (1 + t / t[-1])
+    return x
+
+
+def test_noise_level_and_colour_from_the_quiet_start():
+    """1 mm/s white: the level within 15% (MAD of 300 samples) and no colour; low-passed: the samples' own rms and
+    a colour model whose whitened noise has unit variance."""
+    from scipy.signal import butter, lfilter
+
+    rng = np.random.default_rng(3)
+    white = estimate_noise(_quiet_then_signal(1e-3 * rng.standard_normal(4000), 400), RATE)
+    assert abs(white.rms / 1e-3 - 1) < 0.15 and len(white.ar) == 1, white
+    assert 250 <= white.quiet <= 400
+    b, a = butter(2, 1.5e6, fs=RATE)
+    coloured = lfilter(b, a, 1e-3 * rng.standard_normal(20000))[1000:]
+    true_rms = float(np.std(coloured))
+    noise = estimate_noise(_quiet_then_signal(coloured, 2000), RATE)
+    assert abs(noise.rms / true_rms - 1) < 0.1 and len(noise.ar) > 2
+    assert abs(float(np.std(noise.whiten(coloured / noise.rms))) - 1) < 0.1
+    assert noise.long_run > 2  # the low-pass keeps the low-frequency density: a mean scatters more than white's
+
+
+def test_input_offset_and_drift_from_the_tips_period_averaged_displacement():
+    """A tip plus 3 mm/s offset, 20 m/s^2 drift and 1 mm/s noise: both recovered within 3 printed sigmas; the
+    sigmas match the scatter over 20 noise draws within a factor 1.6."""
+    n = 3000
+    t = np.arange(n) / RATE
+    rng = np.random.default_rng(5)
+    clean = _tip(n)
+    c, d = ramp(clean, RATE, F)
+    assert abs(c) < 2e-5 and abs(c * t[-1] + d * t[-1] ** 2 / 2) < 3e-9  # the method's own bias: nanometres
+    noise = estimate_noise(1e-3 * rng.standard_normal(n), RATE)
+    found = []
+    for _ in range(20):
+        v = clean + 3e-3 + 20.0 * t + 1e-3 * rng.standard_normal(n)
+        found.append(ramp(v, RATE, F))
+    level = input_level(clean + 3e-3 + 20.0 * t + 1e-3 * rng.standard_normal(n), RATE, F, noise)
+    assert abs(level.offset - 3e-3) < 3 * level.offset_sigma and abs(level.drift - 20.0) < 3 * level.drift_sigma
+    scatter = np.std(np.array(found), axis=0)
+    assert 1 / 1.6 < level.offset_sigma / scatter[0] < 1.6 and 1 / 1.6 < level.drift_sigma / scatter[1] < 1.6
+
+
+def test_misfit_test_passes_noise_and_names_what_a_structured_residual_holds():
+    rng = np.random.default_rng(11)
+    n = 3000
+    white = estimate_noise(rng.standard_normal(4000), RATE)
+    t = np.arange(n) / RATE
+    clean = misfit_test(LineProjector(RATE)(rng.standard_normal(n)), white, RATE, F)
+    assert not clean.flagged and clean.p > FALSE_ALARM
+    cases = {
+        "f/2": 0.3 * np.sin(math.pi * F * t),
+        "slow trend": 0.5 * np.cos(2 * math.pi * t / t[-1]),
+        "growth": 1.5 * np.sin(2 * math.pi * 210e3 * t) * (t / t[-1]) ** 3,
+    }
+    for name, extra in cases.items():
+        test = misfit_test(LineProjector(RATE)(rng.standard_normal(n) + extra), white, RATE, F)
+        assert test.flagged, name
+        assert any(name in shape for shape in test.looks_like), (name, test.looks_like)
+        assert name in test.warning()
+
+
+def test_low_passed_noise_is_not_a_misfit_once_whitened():
+    """A decoder's low-pass colours the noise; the test whitens with the quiet start's colour: no false alarm in
+    20 draws (at a 1% rate, 0.18 expected), where the unwhitened Ljung-Box statistic is hundreds of times chi^2_20."""
+    from scipy.signal import butter, lfilter
+
+    from granchain_ros.analysis.calibration.misfit import ljung_box
+
+    rng = np.random.default_rng(2)
+    b, a = butter(2, 1.5e6, fs=RATE)
+    quiet = lfilter(b, a, rng.standard_normal(6000))[500:]
+    noise = estimate_noise(_quiet_then_signal(quiet, 4000), RATE)
+    flags = 0
+    for _ in range(20):
+        r = lfilter(b, a, rng.standard_normal(3500))[500:] / noise.rms
+        flags += misfit_test(LineProjector(RATE)(r), noise, RATE, F).flagged
+        assert ljung_box(r) > 100 * 20
+    assert flags == 0
+
+
+def _one_line(capsys):
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and err.startswith("granchain: file error:") and "Traceback" not in err, err
+    return err
+
+
+@pytest.mark.parametrize(
+    "case, problem",
+    [("zeros", "output channel is flat"), ("short", "fewer than 3 drive periods"), ("flat input", "input channel")],
+)
+def test_sources_that_cannot_determine_the_keys_are_refused(tmp_path, capsys, case, problem):
+    n = 20 if case == "short" else 3000
+    t = np.arange(n) / RATE
+    rng = np.random.default_rng(0)
+    tip = _tip(n) + 1e-3 * rng.standard_normal(n)
+    out = np.zeros(n) if case == "zeros" else 1e-3 * rng.standard_normal(n)
+    if case == "flat input":
+        tip = np.full(n, 0.5)
+    path = tmp_path / "s.csv"
+    np.savetxt(path, np.stack([t, tip, out], axis=1), delimiter=",", header="time [s],input [m/s],output [m/s]",
+               comments="")  # fmt: skip
+    assert (
+        main(["calibrate", str(path), "--scene", "paper-6", "--fit", "damping", "--out", str(tmp_path / "C.yaml")]) == 2
+    )
+    err = _one_line(capsys)
+    assert problem in err and "s.csv" in err
+    assert not (tmp_path / "C.yaml").exists()
+
+
+def _fitted(path):
+    return yaml.safe_load(Path(path).read_text())["calibration"]
+
+
+def test_a_lab_session_with_offsets_drift_and_a_low_pass_is_calibrated(tmp_path, capsys):
+    """4 spheres, 150 us at 10 MHz, 2 mm/s noise through a 2 MHz low-pass, offsets +3 / -2 mm/s, drifts: damping
+    within 8%, precompression within 12%, each within 2.5 sigma; the offsets found; the output's pre-burst level
+    said in one line. About 20 s."""
+    rig = Rig(spheres=4, damping=0.45, precompression=0.015, q_factor=30.0)
+    art = Artefacts(noise=2e-3, offset=(3e-3, -2e-3), drift=(10.0, -5.0), lowpass=2e6)
+    session = write_lab_session(tmp_path / "lab.csv", rig, art, duration=150e-6, seed=4)
+    out = tmp_path / "C.yaml"
+    args = ["calibrate", str(session), "--scene", "paper-6", "--set", "chain.spheres=4", "--fit", "damping",
+            "precompression", "--out", str(out)]  # fmt: skip
+    assert main(args) == 0
+    captured = capsys.readouterr()
+    cal = _fitted(out)
+    for key, true, bound in (("damping", 0.45, 0.08), ("precompression", 0.015, 0.12)):
+        f = cal["fitted"][key]
+        assert abs(f["value"] / true - 1) <= bound and abs(f["value"] - true) <= 2.5 * f["sigma"], (key, f)
+    levels = cal["levels"]
+    assert abs(levels["input"]["offset"] - 3e-3) <= 3 * levels["input"]["offset_sigma"] + 1e-4, levels
+    assert abs(levels["output"]["offset"] + 2e-3) <= 3 * levels["output"]["offset_sigma"] + 1e-4, levels
+    assert "the output channel's level before the burst is" in captured.err
+    assert "misfit test:" in captured.out and "input offset" in captured.out and "output offset" in captured.out
+
+
+# ----------------------------------------------------------------------------- hard: coverage and the goal
+
+
+def calibrate_session(tmp_path: Path, rig: Rig, art: Artefacts, duration: float, rate: float, seed: int) -> dict:
+    session = write_lab_session(tmp_path / f"s{seed}.csv", rig, art, duration=duration, rate=rate, seed=seed)
+    out = tmp_path / f"C{seed}.yaml"
+    args = ["calibrate", str(session), "--scene", "paper-6", "--set", f"chain.spheres={rig.spheres}", "--fit",
+            "damping", "precompression", "--out", str(out)]  # fmt: skip
+    code = main(args)
+    path = out if out.exists() else out.with_name(f"C{seed}.undetermined.yaml")
+    cal = _fitted(path)
+    return {"code": code, "cal": cal, "warned": bool(cal["warnings"])}
+
+
+COVERAGE_RIG = Rig(spheres=5, damping=0.38, precompression=0.0085, q_factor=30.0)
+
+
+@pytest.mark.hard
+def test_sigmas_cover_the_truth_over_100_noise_realisations(tmp_path, capsys):
+    """The clean 5-sphere session (300 us, 10 MHz, 1 mm/s) over seeds 0-99: each key within 1 sigma 55-80% of the
+    time and within 2 sigma >= 90%; the misfit test flags at most 5 of the 100 (a 1% rate, 1 expected)."""
+    within1 = {"damping": 0, "precompression": 0}
+    within2 = dict(within1)
+    flagged = 0
+    seeds = range(100)
+    for seed in seeds:
+        got = calibrate_session(tmp_path, COVERAGE_RIG, Artefacts(noise=1e-3), 300e-6, RATE, seed)
+        capsys.readouterr()
+        for key, true in (("damping", 0.38), ("precompression", 0.0085)):
+            f = got["cal"]["fitted"][key]
+            z = abs(f["value"] - true) / f["sigma"]
+            within1[key] += z <= 1
+            within2[key] += z <= 2
+        flagged += bool(got["cal"].get("misfit_test", {}).get("flagged"))
+    for key in within1:
+        assert 55 <= within1[key] <= 80 and within2[key] >= 90, (key, within1, within2)
+    assert flagged <= 5
