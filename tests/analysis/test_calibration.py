@@ -98,23 +98,32 @@ def test_misfit_test_passes_noise_and_names_what_a_structured_residual_holds():
         assert name in test.warning()
 
 
-def test_low_passed_noise_is_not_a_misfit_once_whitened():
-    """A decoder's low-pass colours the noise; the test whitens with the quiet start's colour: no false alarm in
-    20 draws (at a 1% rate, 0.18 expected), where the unwhitened Ljung-Box statistic is hundreds of times chi^2_20."""
+def test_low_passed_noise_is_not_a_misfit_as_compared():
+    """A decoder's 1.5 MHz 2nd-order low-pass (made at 40 MHz, every 4th sample kept, as an analog filter before the
+    digitiser) colours the noise; the output is compared anti-aliased at 2.5 MHz with the colour carried there from a
+    40 us quiet start (a pre-trigger): at most 1 false alarm in 20 draws (at a 1% rate, 0.18 expected), where the
+    record-rate residual's Ljung-Box statistic is far above chi^2_20's. (From a 7 us quiet start, all the output has
+    without a pre-trigger, the colour is rougher: 3 of 20 flagged, docs/twin.md.)"""
     from scipy.signal import butter, lfilter
 
+    from granchain_ros.analysis.calibration.data import Data
     from granchain_ros.analysis.calibration.misfit import ljung_box
 
     rng = np.random.default_rng(2)
-    b, a = butter(2, 1.5e6, fs=RATE)
-    quiet = lfilter(b, a, rng.standard_normal(6000))[500:]
-    noise = estimate_noise(_quiet_then_signal(quiet, 4000), RATE)
+    b, a = butter(2, 1.5e6, fs=4 * RATE)
+
+    def decoder_noise(n):
+        return 1e-3 * lfilter(b, a, 2 * rng.standard_normal(4 * n + 400))[400::4][:n]
+
+    data = Data(_quiet_then_signal(decoder_noise(3000), 400), RATE)
+    assert data.step == 4 and data.output_model.quiet >= 200
     flags = 0
     for _ in range(20):
-        r = lfilter(b, a, rng.standard_normal(3500))[500:] / noise.rms
-        flags += misfit_test(LineProjector(RATE)(r), noise, RATE, F).flagged
-        assert ljung_box(r) > 100 * 20
-    assert flags == 0
+        raw = decoder_noise(3000)
+        assert ljung_box(raw, first=1) > 10 * 20
+        r = data.compared(raw) / data.compare_model.rms
+        flags += misfit_test(LineProjector(data.compare_rate)(r), data.compare_model, data.compare_rate, F).flagged
+    assert flags <= 1
 
 
 def _one_line(capsys):

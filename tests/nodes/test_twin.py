@@ -205,11 +205,12 @@ def test_a_key_the_data_cannot_determine_is_reported_as_such(tmp_path, capsys):
     session = write_session(tmp_path / "s.csv", Rig(spheres=4), duration=80e-6, seed=2)
     args = [str(session), "--scene", "paper-6", "--set", "chain.spheres=4", "--fit", "chain.youngs_modulus",
             "chain.poisson_ratio", "--out", str(tmp_path / "C.yaml")]  # fmt: skip
-    assert main(["calibrate", *args]) == 0
+    assert main(["calibrate", *args]) == 1  # it ran, but leaves a key undetermined: no scene under the asked name
     text = capsys.readouterr().out
-    fitted = _fitted(tmp_path / "C.yaml")
+    assert not (tmp_path / "C.yaml").exists()
+    fitted = _fitted(tmp_path / "C.undetermined.yaml")
     assert fitted["chain.poisson_ratio"]["undetermined"]
-    assert "undetermined" in text
+    assert "undetermined" in text and "C.undetermined.yaml, not" in text
 
 
 @pytest.mark.parametrize(

@@ -17,21 +17,29 @@ values on the full 300 us of a session ends in a wrong one), so the fit goes in 
    window that grows from the first impulses by `GROWTH` per stage to the full window
    (continuation: each stage starts where the last ended). The lowest final misfit wins.
 
-At the optimum: the covariance s^2 (J^T J)^-1 with s^2 the residual variance (sum r^2 / (n - p)),
-plus, with a measured drive, the scatter of `INPUT_REFITS` refits whose input channel carries
-another noise at its floor (the input channel drives the model, so its noise moves the fit as
-much as the output's); sigma and the correlation matrix from their sum. A key with sigma above
-`UNDETERMINED_SIGMA` of its value, or
-correlated beyond `UNDETERMINED_CORRELATION` with another while its sigma exceeds
-`CORRELATED_SIGMA`, is reported as undetermined, never as a precise value. The noise floor of
-each channel is estimated from its spectrum above a quarter of its sample rate (the chain's
-impulses hold almost no power there: white noise is the rest); a residual rms above
-`WARN_RATIO` x the floor after the fit is a warning: the model is missing something.
+Before the fit (data.py `prepare`, docs/twin.md "Offsets and drift"): each channel's noise, its level
+and colour, from its quiet start (noise.py); the input channel's offset and drift from the tip's
+period-averaged displacement, removed before the model integrates it (levels.py). The output is
+compared anti-aliased at about `COMPARE_RATE` (a decoder's low-pass above that band leaves the
+compared noise white), its own offset and drift fitted with the keys as a projected line.
+
+At the optimum: the covariance of the output noise's part, (J^T J)^-1 J^T R J (J^T J)^-1 with the
+residuals in units of the noise rms estimated from the record and R its correlation, plus, with a
+measured drive, the scatter of `INPUT_REFITS` refits whose input channel carries another draw of
+its noise (the input channel drives the model, so its noise moves the fit as much as the output's);
+sigma and the correlation matrix from their sum. A key with sigma above `UNDETERMINED_SIGMA` of its
+value, or correlated beyond `UNDETERMINED_CORRELATION` with another while its sigma exceeds
+`CORRELATED_SIGMA`, is reported as undetermined, never as a precise value. The residual is then
+tested for structure (misfit.py: Ljung-Box against null residuals at a 1% false-alarm rate), and a
+residual that is not noise is a warning saying what it looks like.
 
 The modules, bottom first:
 
 - keys.py: which keys can be fitted and their search bounds (`BOUNDS`, `FitKey`, `fit_keys`, `parse_bounds`).
-- data.py: the record (`Data`), its noise floors and first arrival, and `calibration_scene`.
+- noise.py: a channel's noise, level and colour (`Noise`, `estimate_noise`).
+- levels.py: each channel's offset and drift (`Level`, `input_level`, `LineProjector`).
+- misfit.py: the misfit test (`misfit_test`).
+- data.py: the record (`Data`, `prepare`), its first arrival, the compared output, and `calibration_scene`.
 - result.py: `FittedKey`, `Landscape`, `Calibration`.
 - model.py: the residuals of points (`Model`), the Jacobian and one least-squares run; `local_evaluator`.
 - grid.py: the global stage's points and starts, and the misfit landscape.

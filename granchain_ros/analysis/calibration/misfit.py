@@ -3,11 +3,11 @@
 The residual (data - model over the fitted window, in units of the output's noise rms, its fitted line removed)
 is whitened by the output channel's colour model (`Noise.whiten`: a decoder's low-pass makes the noise itself
 correlated, which a test on the raw residual would read as a misfit), and its Ljung-Box statistic
-Q = n (n + 2) sum_k rho_k^2 / (n - k) over `LAGS` lags is compared with the Q of null residuals: what a correct
-model leaves. A null residual is a draw of the output noise (its colour, its line removed) plus, with a measured
-drive, what another draw of the input channel's noise does to the fitted model (a refit of the uncertainty's
-input-noise refits minus the fit: the measured drive is noisy, so even the right model departs from the record
-as the clattering chain amplifies the drive's noise). The nulls' Q are fitted by a scaled chi-square
+Q = n (n + 2) sum_k rho_k^2 / (n - k) over `LAGS` lags from `FIRST_LAG` is compared with the Q of null residuals:
+what a correct model leaves. A null residual is a draw of the output noise (its colour, its line removed) plus,
+with a measured drive, what another draw of the input channel's noise does to the fitted model (a refit of the
+uncertainty's input-noise refits minus the fit: the measured drive is noisy, so even the right model departs from
+the record as the clattering chain amplifies the drive's noise). The nulls' Q are fitted by a scaled chi-square
 (a chi^2_nu with a nu matching their mean and variance: Satterthwaite) and the fit is flagged when the
 residual's Q has a p-value under `FALSE_ALARM` (1%): the stated false-alarm rate.
 
@@ -27,8 +27,10 @@ import numpy as np
 from .levels import LineProjector
 from .noise import Noise
 
-#: Lags of the Ljung-Box statistic.
+#: Lags of the Ljung-Box statistic, from `FIRST_LAG` on: lag 1 is where a colour model estimated from a short quiet
+#: start errs most (a misfit's structure, a trend, a drive period of 34 compared samples, spans many lags).
 LAGS = 20
+FIRST_LAG = 2
 
 #: p-value under which the residual is flagged: the test's false-alarm rate.
 FALSE_ALARM = 0.01
@@ -53,7 +55,8 @@ class MisfitTest:
 
     def line(self) -> str:
         verdict = "not noise" if self.flagged else "consistent with noise"
-        return (f"misfit test: the residual is {verdict} (Ljung-Box Q = {self.q:.1f} over {LAGS} lags of the "
+        return (f"misfit test: the residual is {verdict} (Ljung-Box Q = {self.q:.1f} over lags {FIRST_LAG}-"
+                f"{FIRST_LAG + LAGS - 1} of the "
                 f"whitened residual, p = {self.p:.2g} against {self.nulls} null residuals; flagged below "
                 f"p = {FALSE_ALARM:g})")  # fmt: skip
 
@@ -65,14 +68,16 @@ class MisfitTest:
                 "model's best compromise, not the rig")  # fmt: skip
 
 
-def ljung_box(x: np.ndarray, lags: int = LAGS) -> float:
+def ljung_box(x: np.ndarray, lags: int = LAGS, first: int = FIRST_LAG) -> float:
+    """n (n + 2) sum_k rho_k^2 / (n - k) over lags k = first .. first + lags - 1."""
     x = np.asarray(x, dtype=float) - float(np.mean(x))
     n = len(x)
     c0 = float(x @ x)
-    if n <= lags + 1 or not c0 > 0:
+    k = np.arange(first, first + lags)
+    if n <= k[-1] + 1 or not c0 > 0:
         return float("nan")
-    rho = np.array([float(x[: n - k] @ x[k:]) / c0 for k in range(1, lags + 1)])
-    return float(n * (n + 2) * np.sum(rho**2 / (n - np.arange(1, lags + 1))))
+    rho = np.array([float(x[: n - j] @ x[j:]) / c0 for j in k])
+    return float(n * (n + 2) * np.sum(rho**2 / (n - k)))
 
 
 def features(x: np.ndarray, rate: float, frequency: float) -> dict[str, float]:
