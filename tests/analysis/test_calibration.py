@@ -160,12 +160,12 @@ def _fitted(path):
 
 
 def test_a_lab_session_with_offsets_drift_and_a_low_pass_is_calibrated(tmp_path, capsys):
-    """4 spheres, 150 us at 10 MHz, 2 mm/s noise through a 2 MHz low-pass, offsets +3 / -2 mm/s, drifts: damping
+    """4 spheres, 100 us at 10 MHz, 2 mm/s noise through a 2 MHz low-pass, offsets +3 / -2 mm/s, drifts: damping
     within 8%, precompression within 12%, each within 2.5 sigma; the offsets found; the output's pre-burst level
     said in one line. About 20 s."""
     rig = Rig(spheres=4, damping=0.45, precompression=0.015, q_factor=30.0)
     art = Artefacts(noise=2e-3, offset=(3e-3, -2e-3), drift=(10.0, -5.0), lowpass=2e6)
-    session = write_lab_session(tmp_path / "lab.csv", rig, art, duration=150e-6, seed=4)
+    session = write_lab_session(tmp_path / "lab.csv", rig, art, duration=100e-6, seed=4)
     out = tmp_path / "C.yaml"
     args = ["calibrate", str(session), "--scene", "paper-6", "--set", "chain.spheres=4", "--fit", "damping",
             "precompression", "--out", str(out)]  # fmt: skip

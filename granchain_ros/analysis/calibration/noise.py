@@ -25,7 +25,7 @@ QUIET_SAMPLES = 48
 SMOOTHING = 16
 
 #: Share of the detected quiet start kept, and the largest ratio of its halves' robust scales (a quiet start is
-#: noise: stationary).
+#: noise: stationary), x sqrt((1 + rho) / (1 - rho)) for correlated samples.
 QUIET_KEPT = 0.75
 QUIET_STATIONARY = 3.0
 
@@ -111,7 +111,8 @@ def quiet_start(x: np.ndarray) -> int:
     if end < QUIET_SAMPLES:
         return 0
     halves = [1.4826 * float(np.median(np.abs(q - np.median(q)))) for q in np.array_split(x[:end], 2)]
-    return end if min(halves) > 0 and max(halves) < QUIET_STATIONARY * min(halves) else 0
+    stationary = QUIET_STATIONARY * math.sqrt(g)  # correlated samples: fewer independent ones, rougher scales
+    return end if min(halves) > 0 and max(halves) < stationary * min(halves) else 0
 
 
 def _detrended(x: np.ndarray) -> np.ndarray:
