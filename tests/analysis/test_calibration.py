@@ -219,3 +219,52 @@ def test_sigmas_cover_the_truth_over_100_noise_realisations(tmp_path, capsys):
     for key in within1:
         assert 55 <= within1[key] <= 80 and within2[key] >= 90, (key, within1, within2)
     assert flagged <= 5
+
+
+#: The goal's sessions (issue 23): the issue's rig (lambda 0.38 N s/m, F0 8.5 mN, Q 30) with a vibrometer's
+#: artefacts, (spheres, duration [s], rate [Hz], artefacts); docs/twin.md's table gives what each measured.
+GOAL_SESSIONS = {
+    "offsets": (5, 300e-6, 10e6, Artefacts(noise=1e-3, offset=(3e-3, -2e-3))),
+    "offsets and drift": (5, 300e-6, 10e6, Artefacts(noise=1e-3, offset=(3e-3, -2e-3), drift=(10.0, -5.0))),
+    "low-pass": (5, 300e-6, 10e6, Artefacts(noise=1e-3, lowpass=1.5e6)),
+    "8 spheres, all": (
+        8,
+        500e-6,
+        2.56e6,
+        Artefacts(noise=3e-3, offset=(3e-3, -2e-3), lowpass=1.5e6, pretrigger=20e-6),
+    ),  # fmt: skip
+    "4 spheres, 2.56 MHz": (
+        4,
+        300e-6,
+        2.56e6,
+        Artefacts(noise=3e-3, offset=(-2.5e-3, 1.5e-3), drift=(-8.0, 4.0), lowpass=1.0e6, pretrigger=20e-6),
+    ),  # fmt: skip
+    "6 spheres, 5 MHz": (
+        6,
+        300e-6,
+        5e6,
+        Artefacts(noise=3e-3, offset=(1.5e-3, 3e-3), drift=(6.0, -6.0), lowpass=1.5e6),
+    ),  # fmt: skip
+    "10 spheres, 25 MHz": (
+        10,
+        300e-6,
+        25e6,
+        Artefacts(noise=3e-3, offset=(2e-3, 1e-3), drift=(5.0, 3.0), lowpass=3e6, pretrigger=10e-6),
+    ),  # fmt: skip
+}
+
+
+@pytest.mark.hard
+@pytest.mark.parametrize("name", list(GOAL_SESSIONS))
+def test_goal_sessions_are_within_their_bounds_or_warned(tmp_path, capsys, name):
+    """Damping within 8% and precompression within 12%, each within 2.5 sigma, or a warning that names the cause
+    (the misfit test's): no session silently wrong."""
+    spheres, duration, rate, art = GOAL_SESSIONS[name]
+    rig = Rig(spheres=spheres, damping=0.38, precompression=0.0085, q_factor=30.0)
+    got = calibrate_session(tmp_path, rig, art, duration, rate, seed=0)
+    capsys.readouterr()
+    flagged = bool(got["cal"].get("misfit_test", {}).get("flagged"))
+    for key, true, bound in (("damping", 0.38, 0.08), ("precompression", 0.0085, 0.12)):
+        f = got["cal"]["fitted"][key]
+        ok = abs(f["value"] / true - 1) <= bound and abs(f["value"] - true) <= 2.5 * f["sigma"]
+        assert ok or flagged, (name, key, f)
