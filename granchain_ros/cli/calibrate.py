@@ -81,7 +81,7 @@ def _record_and_base(args: argparse.Namespace) -> tuple[Record, Scene]:
 
 
 def _calibrate(args: argparse.Namespace) -> int:
-    from ..analysis.calibration.data import Data, calibration_scene, prepare, steps_per_sample
+    from ..analysis.calibration.data import calibration_scene, steps_per_sample
     from ..analysis.calibration.fit import calibrate
     from ..analysis.calibration.keys import parse_bounds
     from ..io.records import drive_of
@@ -96,12 +96,8 @@ def _calibrate(args: argparse.Namespace) -> int:
     measured = args.drive == "measured"
     if not measured and base.measured is not None:
         raise OptionError("--drive", "model", f"needs a base scene with the model drive; {base.name}'s is measured")
-    notes: list[str] = []
-    prepared = None
-    if "input" in record.channels:
-        check_channels(record)
-        prepared = prepare(record.channels["output"], record.channels["input"], rate, base.drive.frequency)
-        notes = prepared.notes
+    prepared = _prepared(record, base)
+    notes = prepared.notes if prepared is not None else []
     drive = drive_of(record) if measured else None
     if drive is not None and prepared is not None:
         drive = SampledDrive(prepared.input, drive.sample_rate, drive.start, drive.source)
@@ -122,12 +118,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         if samples < 2:
             raise OptionError("--window", args.window, f"holds fewer than 2 samples at {rate:g} Hz")
     scene = calibration_scene(base, rate, samples / rate, drive)
-    if prepared is not None:
-        data = Data(record.channels["output"][: samples + 1], rate, input=prepared.input[: samples + 1],
-                    output_model=prepared.output_model, input_model=prepared.input_model,
-                    input_level=prepared.input_level, frequency=base.drive.frequency)  # fmt: skip
-    else:
-        data = Data(record.channels["output"][: samples + 1], rate, frequency=base.drive.frequency)
+    data = _data(record, prepared, samples + 1, base.drive.frequency)
     say = _status()
     print(f"record {record.path}: {record.samples} samples at {rate:g} Hz, channels {', '.join(record.channels)}; "
           f"base scene {base.name}, drive {args.drive}")  # fmt: skip
@@ -158,16 +149,7 @@ def _calibrate(args: argparse.Namespace) -> int:
         print(f"warning: {warning}", file=sys.stderr)
     undetermined = result.undetermined
     if args.out:
-        text = calibrated_yaml(result, base, record, args, drive, most / rate)
-        from ..base.outputs import write_atomic
-
-        out = undetermined_path(args.out) if undetermined else args.out
-        write_atomic(out, text)
-        if undetermined:
-            print(f"wrote {out}, not {args.out}: {', '.join(undetermined)} undetermined (the scene holds the "
-                  "model's best compromise, not a calibration)")  # fmt: skip
-        else:
-            print(f"wrote {args.out} (granchain simulate {args.out} reproduces the twin's output)")
+        _write_scene(result, base, record, args, drive, most / rate)
     if args.report:
         from ..viz.twin_figures import calibration_figures
 
@@ -179,10 +161,46 @@ def _calibrate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _write_scene(result: Calibration, base: Scene, record: Record, args: argparse.Namespace,
+                 drive: SampledDrive | None, duration: float) -> None:  # fmt: skip
+    """CALIBRATED.yaml under the name asked for, or beside it with `undetermined` in its name (`undetermined_path`)."""
+    from ..base.outputs import write_atomic
+
+    undetermined = result.undetermined
+    out = undetermined_path(args.out) if undetermined else args.out
+    write_atomic(out, calibrated_yaml(result, base, record, args, drive, duration))
+    if undetermined:
+        print(f"wrote {out}, not {args.out}: {', '.join(undetermined)} undetermined (the scene holds the "
+              "model's best compromise, not a calibration)")  # fmt: skip
+    else:
+        print(f"wrote {args.out} (granchain simulate {args.out} reproduces the twin's output)")
+
+
 def undetermined_path(out: str) -> str:
     """CALIBRATED.yaml -> CALIBRATED.undetermined.yaml: where a fit that leaves a key undetermined writes its scene."""
     path = Path(out)
     return str(path.with_name(f"{path.stem}.undetermined{path.suffix}"))
+
+
+def _prepared(record: Record, base: Scene) -> Any:
+    """The record's channels made lab-grade (`calibration.data.prepare`), None without an input channel."""
+    from ..analysis.calibration.data import prepare
+
+    if "input" not in record.channels:
+        return None
+    check_channels(record)
+    return prepare(record.channels["output"], record.channels["input"], record.sample_rate, base.drive.frequency)
+
+
+def _data(record: Record, prepared: Any, n: int, frequency: float) -> Any:
+    """What the fit compares with: the first `n` samples, the input corrected, the noise as `prepare` found it."""
+    from ..analysis.calibration.data import Data
+
+    if prepared is None:
+        return Data(record.channels["output"][:n], record.sample_rate, frequency=frequency)
+    return Data(record.channels["output"][:n], record.sample_rate, input=prepared.input[:n],
+                output_model=prepared.output_model, input_model=prepared.input_model,
+                input_level=prepared.input_level, frequency=frequency)  # fmt: skip
 
 
 def check_channels(record: Record) -> None:
@@ -281,29 +299,7 @@ def calibrated_yaml(result: Calibration, base: Scene, record: Record, args: argp
             "after": result.residual_after,
             "noise_floor": result.noise_floor,
         },  # fmt: skip
-        "noise_floor_method": result.noise_method,
-        "levels": {
-            level.channel: {
-                "offset": level.offset,
-                "offset_sigma": level.offset_sigma,
-                "drift": level.drift,
-                "drift_sigma": level.drift_sigma,
-                "method": level.method,
-            }
-            for level in result.levels
-        },  # fmt: skip
-        **(
-            {
-                "misfit_test": {
-                    "ljung_box_q": result.misfit.q,
-                    "p": result.misfit.p,
-                    "flagged": result.misfit.flagged,
-                    "looks_like": list(result.misfit.looks_like),
-                }
-            }
-            if result.misfit
-            else {}
-        ),  # fmt: skip
+        **_lab_provenance(result),
         "evaluations": result.evaluations,
         "wall_time": round(result.wall_time, 3),
         "warnings": list(result.warnings),
@@ -313,6 +309,22 @@ def calibrated_yaml(result: Calibration, base: Scene, record: Record, args: argp
     header = (f"# Calibrated by `granchain calibrate {Path(args.source).name}` ({time.strftime('%Y-%m-%d')}); "
               "the calibration section is provenance: scenes read it and keep it.\n")  # fmt: skip
     return header + dump_yaml(data)
+
+
+def _lab_provenance(result: Calibration) -> dict:
+    """The calibration section's noise-floor method, each channel's offset and drift, and the misfit test."""
+    out: dict = {
+        "noise_floor_method": result.noise_method,
+        "levels": {
+            level.channel: {"offset": level.offset, "offset_sigma": level.offset_sigma, "drift": level.drift,
+                            "drift_sigma": level.drift_sigma, "method": level.method}
+            for level in result.levels
+        },
+    }  # fmt: skip
+    if result.misfit is not None:
+        m = result.misfit
+        out["misfit_test"] = {"ljung_box_q": m.q, "p": m.p, "flagged": m.flagged, "looks_like": list(m.looks_like)}
+    return out
 
 
 def _drive_gain(args: argparse.Namespace) -> int:

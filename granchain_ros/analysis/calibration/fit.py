@@ -89,34 +89,20 @@ def calibrate(
     followed = windows[: stage + 1]
 
     # 3. uncertainty at the optimum, on the final window
-    r = model.residuals([x_fit], full)[0]
-    jac = jacobian(model, x_fit, lo, hi, full, COVARIANCE_STEP)
+    r, floor, floor_method, scale, cov_jacobian, cov_input, effects = _uncertainty(model, x_fit, lo, hi, full, say)
     n_out = model.samples(full)
-    floor, floor_method = _refined_floor(data, r[:n_out], compare_input)
-    scale = (
-        floor / data.compare_model.rms
-    )  # the residuals' unit, the noise rms estimated before the fit, over the refined
-    r_start = model.residuals([start_x], full)[0]
-    residual_before = float(np.sqrt(np.mean((r_start[:n_out] * data.compare_model.rms) ** 2)))
-    residual_after = float(np.sqrt(np.mean((r[:n_out] * data.compare_model.rms) ** 2)))
     noise = data.compare_model
-    rho = noise.autocorrelation(COVARIANCE_LAGS) if noise is not None and len(noise.ar) > 1 else None
-    cov_jacobian = covariance(jac, rho, n_out) * scale**2
-    cov_input = np.zeros_like(cov_jacobian)
-    effects: list[np.ndarray] | None = None
-    if base.measured is not None and math.isfinite(data.input_noise) and data.input_noise > 0:
-        say(f"input-noise refits: {INPUT_REFITS} on {full * 1e6:.1f} us")
-        cov_input, effects = input_noise_scatter(model, x_fit, lo, hi, full)
+    r_start = model.residuals([start_x], full)[0]
+    residual_before = float(np.sqrt(np.mean((r_start[:n_out] * noise.rms) ** 2)))
+    residual_after = float(np.sqrt(np.mean((r[:n_out] * noise.rms) ** 2)))
     fitted, correlation = key_uncertainties(keys, start_x, x_fit, cov_jacobian, cov_input, lo, hi)
     scene = model.scene(x_fit, full)
     raw = data.compared(model.evaluate([scene])[0].output[: model.record_samples(full)])[:n_out]
     model_output = data.compare[:n_out] + r[:n_out] * data.compare_model.rms
     levels = [data.input_level] if data.input_level is not None else []
     levels.append(output_level(data.compare[:n_out] - raw, data.compare_rate, _scaled(noise, floor)))
-    misfit = None
-    if noise is not None:
-        misfit = misfit_test(r[:n_out] / scale, noise, data.compare_rate, base.drive.frequency,
-                             [e / scale for e in effects] if effects else None)  # fmt: skip
+    misfit = misfit_test(r[:n_out] / scale, noise, data.compare_rate, base.drive.frequency,
+                         [e / scale for e in effects] if effects else None)  # fmt: skip
     warnings = _warnings(windows, stage, misfit)
     result = Calibration(
         keys=fitted, correlation=correlation, scene=scene, window=full, windows=followed,
@@ -131,6 +117,27 @@ def calibrate(
     result.evaluations = model.evaluations
     result.wall_time = time.perf_counter() - started
     return result
+
+
+def _uncertainty(model: Model, x: np.ndarray, lo: np.ndarray, hi: np.ndarray, window: float,
+                 say: Callable[[str], None]) -> tuple:  # fmt: skip
+    """At the optimum `x` on `window` [s]: (residuals, the refined floor [m/s] and its method, that floor over the
+    one the residuals are in units of, the output noise's covariance, the input noise's, the refits' effects)."""
+    data, base = model.data, model.base
+    r = model.residuals([x], window)[0]
+    jac = jacobian(model, x, lo, hi, window, COVARIANCE_STEP)
+    n_out = model.samples(window)
+    floor, floor_method = _refined_floor(data, r[:n_out], model.compare_input)
+    scale = floor / data.compare_model.rms
+    noise = data.compare_model
+    rho = noise.autocorrelation(COVARIANCE_LAGS) if len(noise.ar) > 1 else None
+    cov_jacobian = covariance(jac, rho, n_out) * scale**2
+    cov_input = np.zeros_like(cov_jacobian)
+    effects: list[np.ndarray] | None = None
+    if base.measured is not None and math.isfinite(data.input_noise) and data.input_noise > 0:
+        say(f"input-noise refits: {INPUT_REFITS} on {window * 1e6:.1f} us")
+        cov_input, effects = input_noise_scatter(model, x, lo, hi, window)
+    return r, floor, floor_method, scale, cov_jacobian, cov_input, effects
 
 
 #: Output samples over the quiet start's above which the floor is refined from the fitted residual (white noise).
