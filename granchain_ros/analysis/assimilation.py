@@ -136,7 +136,8 @@ class _Members:
         c = chain_constants(scene)
         n = scene.spheres
         self.n, self.count = n, count
-        self.dt = scene.default_solver.dt
+        solver = scene.default_solver
+        self.dt = solver.dt
         per_sample = 1.0 / (rate * self.dt)
         self.steps_per_sample = round(per_sample)
         if abs(per_sample - self.steps_per_sample) > 1e-6 * per_sample:
@@ -150,6 +151,7 @@ class _Members:
         self.lam = np.full(count, c.damping)
         self.inv_m = np.full(count, 1.0 / c.mass)
         self.dts = np.full(count, self.dt)
+        self.predict = np.full(count, 0.5 * self.dt if solver.half_step else self.dt)  # solver.damping_velocity
         self.every = np.full(count, self.steps_per_sample, dtype=np.int64)
         self.schedules = np.zeros((count, 1, SCHEDULE_COLUMNS))
         self.rates = np.full(count, rate)
@@ -184,7 +186,7 @@ class _Members:
         out = [np.zeros((self.count, width)) for _ in range(3)]
         starts = np.full(self.count, first * self.steps_per_sample, dtype=np.int64)
         ends = np.full(self.count, last * self.steps_per_sample, dtype=np.int64)
-        self.run(self.spheres, self.k, self.d0, self.lam, self.inv_m, self.dts, starts, ends, self.every,
+        self.run(self.spheres, self.k, self.d0, self.lam, self.inv_m, self.dts, self.predict, starts, ends, self.every,
                  self.schedules, self.tables, self.rates, self.u, self.v, self.a, self.known, self.plastic,
                  self.holder, *out)  # fmt: skip
         self.known[:] = True

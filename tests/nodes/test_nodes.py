@@ -1,5 +1,6 @@
 """The node graph with in-process rclpy: nothing lost, nothing invented; parameters refused with reasons."""
 
+import re
 import subprocess
 import sys
 
@@ -190,10 +191,16 @@ def test_interrupted_run_stops_cleanly_and_keeps_what_arrived(tmp_path):
     import signal
 
     out = tmp_path / "partial.npz"
-    proc = start_run("paper-3", "--duration", "50e-3", "--out", str(out))
+    proc = start_run("paper-3", "--duration", "0.2", "--out", str(out))
+    # Wait for a state, not a time: samples have arrived once a line of the progress bar (a line per quarter when
+    # stderr is not a terminal) shows more than 0%. Its first line can show 0%, before any sample, on a loaded machine.
+    line = ""
+    while not re.search(r"\] +[1-9][0-9.]*%", line):
+        line = proc.stderr.readline()
+        assert line or proc.poll() is None, "the run ended before its progress bar moved"
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 130, stderr
     assert "(interrupted)" in stdout and "input 0, output 0" in stdout and "Traceback" not in stderr
     data = np.load(out)
-    assert 0 < data["t"][-1] < 50e-3 and len(data["output"]) == len(data["t"])
+    assert 0 < data["t"][-1] < 0.2 and len(data["output"]) == len(data["t"])
