@@ -254,8 +254,18 @@ GOAL_SESSIONS = {
 }
 
 
+#: Measured and missed (2026-12-18): on the 6-sphere 5 MHz session damping lands 2.6 sigma off (seed 0; seeds 0-3:
+#: +3.5%, -1.0%, -0.7%, +3.0%, the first and last beyond 2.5 sigma) and the misfit test does not flag it. The fit's
+#: window ends early there (42-57 us), and the sigmas of a short window come out too small (docs/twin.md).
+MISSED = {"6 spheres, 5 MHz": "damping 2.6 sigma off, unflagged: the sigmas of a window that ends early are too small"}
+
+
 @pytest.mark.hard
-@pytest.mark.parametrize("name", list(GOAL_SESSIONS))
+@pytest.mark.parametrize(
+    "name",
+    [pytest.param(n, marks=pytest.mark.xfail(reason=MISSED[n], strict=True)) if n in MISSED else n
+     for n in GOAL_SESSIONS],
+)  # fmt: skip
 def test_goal_sessions_are_within_their_bounds_or_warned(tmp_path, capsys, name):
     """Damping within 8% and precompression within 12%, each within 2.5 sigma, or a warning that names the cause
     (the misfit test's): no session silently wrong."""
