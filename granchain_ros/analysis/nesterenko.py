@@ -6,7 +6,8 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from scipy.signal import find_peaks
+
+from .peaks import find_peaks
 
 
 def long_wave_speed(youngs_modulus: float, density: float, poisson_ratio: float) -> float:
@@ -86,7 +87,7 @@ def transit(t: np.ndarray, v: np.ndarray, diameter: float) -> Transit:
     window = int(diameter / SLOWEST_SPEED / dt) + 2
     for i in range(1, n):
         x = v[k + 1 : k + 1 + window, i]
-        candidates, _ = find_peaks(x, height=FOLLOW_SHARE * peak[i - 1])
+        candidates = find_peaks(x, height=FOLLOW_SHARE * peak[i - 1])
         if not len(candidates):
             note = (f"the impulse was lost at sphere {i + 1}: no peak of {FOLLOW_SHARE:.0%} of its "
                     f"{peak[i - 1]:.3g} m/s at sphere {i} within {window * dt * 1e6:.3g} us")  # fmt: skip

@@ -26,8 +26,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.signal import find_peaks
 
+from .peaks import find_peaks
 from .spectrum import amplitude_spectrum, locking_order, spectral_lines
 
 #: Impulses: peaks of at least this share of the largest, at least 2 us apart.
@@ -57,7 +57,7 @@ def impulses(signal: np.ndarray, sample_rate: float) -> np.ndarray:
     x = np.asarray(signal, dtype=float)
     if len(x) < 3 or not np.any(x > 0):
         return np.zeros(0, dtype=int)
-    peaks, _ = find_peaks(x, height=RELATIVE_HEIGHT * x.max(), distance=max(1, int(2.0e-6 * sample_rate)))
+    peaks = find_peaks(x, height=RELATIVE_HEIGHT * x.max(), distance=max(1, int(2.0e-6 * sample_rate)))
     return peaks
 
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import find_peaks
+
+from .peaks import find_peaks
 
 
 @dataclass(frozen=True)
@@ -63,7 +64,7 @@ def spectral_lines(
     if not band.any() or not np.any(a[band] > 0):
         return Lines(np.zeros(0), np.zeros(0))
     top = a[band].max()
-    peaks, _ = find_peaks(a, height=relative_height * top, prominence=0.5 * relative_height * top)
+    peaks = find_peaks(a, height=relative_height * top, prominence=0.5 * relative_height * top)
     peaks = peaks[band[peaks]]
     freqs, amps = [], []
     df = f[1] - f[0]
@@ -88,7 +89,7 @@ def impulse_period(signal: np.ndarray, sample_rate: float, relative_height: floa
     x = np.asarray(signal, dtype=float)
     if len(x) < 3 or not np.any(x > 0):
         return float("nan")
-    peaks, _ = find_peaks(x, height=relative_height * x.max(), distance=max(1, int(2.0e-6 * sample_rate)))
+    peaks = find_peaks(x, height=relative_height * x.max(), distance=max(1, int(2.0e-6 * sample_rate)))
     if len(peaks) < 2:
         return float("nan")
     return float(np.median(np.diff(peaks))) / sample_rate
