@@ -32,7 +32,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from ..base.errors import SceneError
 from .contact import PLASTIC_SLOPE, YIELD_FORCE, chain_constants, flat_contact_modulus, unloading_curve
@@ -123,6 +122,10 @@ class ContactYield:
         return self.largest_overlap / self.yield_overlap
 
 
+#: Samples per chunk of `peak_overlaps` (its temporaries: PEAK_CHUNK x N+1 doubles).
+PEAK_CHUNK = 65536
+
+
 def contact_types(spheres: int) -> list[tuple[str, int | slice]]:
     """(label, index of the N+1 contacts) of the three contact types."""
     return [("horn", 0), ("sphere", slice(1, spheres)), ("wall", spheres)]
@@ -130,9 +133,14 @@ def contact_types(spheres: int) -> list[tuple[str, int | slice]]:
 
 def peak_overlaps(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> np.ndarray:
     """The largest overlap [m] of each of the N+1 contacts over a run's samples u (T x N), horn_u (T)."""
-    d = np.empty(scene.spheres + 1)
-    _peak_overlaps(u, horn_u, chain_constants(scene).static_overlap, d)
-    return d
+    d0, n = chain_constants(scene).static_overlap, scene.spheres
+    out = np.full(n + 1, -np.inf)
+    for lo in range(0, len(u), PEAK_CHUNK):  # a chunk of samples at a time: no T x N+1 array of a long run
+        uc, hc = u[lo : lo + PEAK_CHUNK], horn_u[lo : lo + PEAK_CHUNK]
+        out[0] = max(out[0], float(np.max((d0[0] + hc) - uc[:, 0])))
+        out[1:n] = np.maximum(out[1:n], np.max((d0[1:n] + uc[:, :-1]) - uc[:, 1:], axis=0))
+        out[n] = max(out[n], float(np.max(d0[n] + uc[:, -1])))
+    return out
 
 
 def yield_report(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[ContactYield]:
@@ -204,16 +212,3 @@ def hertz_flags(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> list[str]:
                              f"of yield of {material.name} ({YIELD_ONSET:g} x {strength:.3g} Pa): Hertz's elastic "
                              "law no longer holds there (the plasticity effect models it)")  # fmt: skip
     return flags
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _peak_overlaps(u, horn_u, static_overlap, out):  # noqa: ANN001, ANN202
-    """out[j] = max over the samples of the overlap delta_j [m] (contact.overlaps, without its T x N+1 array)."""
-    n = u.shape[1]
-    for j in range(n + 1):
-        out[j] = -np.inf
-    for s in range(u.shape[0]):
-        out[0] = max(out[0], static_overlap[0] + horn_u[s] - u[s, 0])
-        for j in range(1, n):
-            out[j] = max(out[j], static_overlap[j] + u[s, j - 1] - u[s, j])
-        out[n] = max(out[n], static_overlap[n] + u[s, n - 1] - 0.0)
