@@ -15,6 +15,9 @@ if TYPE_CHECKING:
     from ..analysis.assimilation import AssimilationSettings, EnsembleTwin, TwinSamples
     from ..physics.scene import Scene
 
+#: The largest seed (the twin node's `seed` parameter has the same range).
+MAX_SEED = 2**63 - 1
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("twin", help="replay the twin (open loop, or assimilating the output) on a record of the rig")
@@ -24,22 +27,33 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override a key of the scene")
     p.add_argument("--assimilate", action="store_true", help="an ensemble Kalman filter keeps the twin on the "
                    "record's output (docs/twin.md, Assimilation); default: driven by the input alone")  # fmt: skip
-    p.add_argument("--members", type=positive_int, default=32, help="with --assimilate: ensemble members (4 .. 1024)")
-    p.add_argument("--block", type=positive_int, default=5, help="with --assimilate: output samples per update")
-    p.add_argument("--seed", type=int, default=0, help="with --assimilate: seed of the members' drive noise")
+    p.add_argument("--members", type=positive_int, help="with --assimilate: ensemble members (4 .. 1024; default 32)")
+    p.add_argument("--block", type=positive_int, help="with --assimilate: output samples per update (1 .. 1000; "
+                   "default 5)")  # fmt: skip
+    p.add_argument("--seed", type=int, help=f"with --assimilate: seed of the members' drive noise (0 .. {MAX_SEED}; "
+                   "default 0)")  # fmt: skip
     p.add_argument("--out", metavar="FILE.npz", help="write t, measured, forecast, residual, innovation, spread")
     p.set_defaults(func=run)
 
 
 def settings_from(args: argparse.Namespace) -> AssimilationSettings:
-    """The ensemble's settings from the command line, each checked (one line naming the option)."""
+    """The ensemble's settings from the command line, each checked (one line naming the option); an ensemble option
+    without --assimilate is refused (the open-loop twin has no ensemble: it would be ignored)."""
     from ..analysis.assimilation import AssimilationSettings
 
-    if not 4 <= args.members <= 1024:
-        raise OptionError("--members", args.members, "4 .. 1024")
-    if not 1 <= args.block <= 1000:
-        raise OptionError("--block", args.block, "1 .. 1000 output samples")
-    return AssimilationSettings(members=args.members, block=args.block, seed=args.seed, assimilate=args.assimilate)
+    given = {name: getattr(args, name) for name in ("members", "block", "seed")}
+    for name, value in given.items():
+        if value is not None and not args.assimilate:
+            raise OptionError(f"--{name}", value, "goes with --assimilate (the open-loop twin has no ensemble)")
+    members, block, seed = (32 if given["members"] is None else given["members"], 5 if given["block"] is None
+                            else given["block"], 0 if given["seed"] is None else given["seed"])  # fmt: skip
+    if not 4 <= members <= 1024:
+        raise OptionError("--members", members, "4 .. 1024")
+    if not 1 <= block <= 1000:
+        raise OptionError("--block", block, "1 .. 1000 output samples")
+    if not 0 <= seed <= MAX_SEED:
+        raise OptionError("--seed", seed, f"a whole number 0 .. {MAX_SEED}")
+    return AssimilationSettings(members=members, block=block, seed=seed, assimilate=args.assimilate)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -85,12 +99,7 @@ def replay(scene: Scene, rate: float, input_channel: np.ndarray, output_channel:
     from ..analysis.calibration.data import noise_floor
     from ..physics.measured import LOOKAHEAD
 
-    if scene.default_solver.method != "verlet":
-        raise SceneError("solver.method", scene.default_solver.method, "the twin steps with verlet")
-    per_sample = 1.0 / (rate * scene.default_solver.dt)
-    if abs(per_sample - round(per_sample)) > 1e-6 * per_sample:
-        raise SceneError("solver.dt", scene.default_solver.dt, f"a whole number of steps between two samples at "
-                         f"{rate:g} Hz (a scene from granchain calibrate has one)")  # fmt: skip
+    check_twin_rate(scene, rate)
     samples = min(len(input_channel) - LOOKAHEAD - 1, len(output_channel) - 1)
     if samples < settings.block + 1:
         raise FileError(f"the record's {len(output_channel)} samples are too few for the twin")
@@ -102,6 +111,17 @@ def replay(scene: Scene, rate: float, input_channel: np.ndarray, output_channel:
                         " a flat or too short channel")  # fmt: skip
     out, twin = assimilate(scene, rate, input_channel, output_channel, noise_out, noise_in, settings, duration)
     return out, twin
+
+
+def check_twin_rate(scene: Scene, rate: float) -> None:
+    """SceneError unless the assimilating twin of `scene` can follow a record at `rate` [Hz]: verlet, a whole
+    number of steps between two samples."""
+    if scene.default_solver.method != "verlet":
+        raise SceneError("solver.method", scene.default_solver.method, "the twin steps with verlet")
+    per_sample = 1.0 / (rate * scene.default_solver.dt)
+    if abs(per_sample - round(per_sample)) > 1e-6 * per_sample or round(per_sample) < 1:
+        raise SceneError("solver.dt", scene.default_solver.dt, f"a whole number of steps between two samples at "
+                         f"{rate:g} Hz (a scene from granchain calibrate has one)")  # fmt: skip
 
 
 def replay_lines(scene: Scene, samples: TwinSamples, twin: EnsembleTwin, rate: float, wall: float,
