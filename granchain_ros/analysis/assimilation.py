@@ -388,6 +388,9 @@ class ResidualSummary:
         out = [f"  {what} rms over the whole record ({self.samples / self.rate * 1e6:.1f} us): {of(self.whole)}"]
         if self.fitted is not None:
             out.append(f"  {what} rms over the fitted window ({self.window * 1e6:.1f} us): {of(self.fitted)}")
+        elif self.window:
+            out.append(f"  {what} rms over the fitted window ({self.window * 1e6:.1f} us): none, the record ends "
+                       "before the window does")  # fmt: skip
         if self.segments:
             parts = [f"{x / self.noise:.2f}" if self.noise > 0 else f"{x:.3g}" for _, _, x in self.segments]
             step = (self.segments[0][1] - self.segments[0][0]) * 1e6
@@ -408,5 +411,8 @@ def residual_summary(residual: np.ndarray, rate: float, noise: float, window: fl
 
     per = max(1, int(round(segment * rate)))
     segments = [(i / rate, (i + per) / rate, rms(r[i : i + per])) for i in range(0, len(r), per)]
-    fitted = rms(r[: int(round(window * rate)) + 1]) if window else None
+    # over the first `window` (its samples from t = 0 to the window's end); none when the record ends before it (an
+    # rms over a shorter span would be printed as the fitted window's)
+    within = bool(window) and int(round(window * rate)) + 1 <= len(r)
+    fitted = rms(r[: int(round(window * rate)) + 1]) if within else None
     return ResidualSummary(noise, rms(r), len(r), rate, window, fitted, segments)
