@@ -33,7 +33,8 @@ def noise_floor(signal: np.ndarray, sample_rate: float) -> float:
     x = x[np.isfinite(x)]
     if len(x) < 32:
         return float("nan")
-    estimates = [_quiet_start_noise(x), _spectral_noise(x, sample_rate)]
+    with np.errstate(over="ignore", invalid="ignore"):  # a channel of absurd values (1e300): an infinite estimate
+        estimates = [_quiet_start_noise(x), _spectral_noise(x, sample_rate)]
     estimates = [e for e in estimates if math.isfinite(e) and e > 0]
     return min(estimates) if estimates else float("nan")
 
