@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..base.errors import OptionError, SceneError
+from ..base.errors import FileError, OptionError, SceneError
 from .common import (
     EXIT_INTERRUPTED,
     ProgressBar,
@@ -129,7 +129,7 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
             compression=args.compression,
             twin=twin,
             foxglove=foxglove,
-            twin_parameters={"assimilate": True} if args.assimilate else None,
+            twin_parameters=args.twin_parameters,
         )
     signals.saving()  # from here on a signal is counted, not acted on: what the graph produced is written first
     _summary(args, scene, result, twin)
@@ -141,7 +141,8 @@ def _run(args: argparse.Namespace, signals: Interrupts) -> int:
         plot(result.t, result.input, result.output, args.plot, title, scene)
     if result.interrupted or signals.received:
         return EXIT_INTERRUPTED
-    return 1 if result.errors else 0
+    compared = twin is None or (result.twin_samples and result.twin_output_rms)
+    return 1 if result.errors or not compared else 0  # a twin that compared nothing did not do what was asked
 
 
 def _checked(args: argparse.Namespace) -> int | tuple:
@@ -181,6 +182,7 @@ def _checked(args: argparse.Namespace) -> int | tuple:
     check_record_options(args)
     foxglove = foxglove_options(args)
     twin = _twin_scene(args, scene, lab)
+    args.twin_parameters = _twin_parameters(args, twin, source)
     from ..nodes.session import rig_arguments
 
     rig_arguments(args.namespace, args.ros_args)  # checked before anything starts
@@ -231,7 +233,8 @@ def _twin_summary(args: argparse.Namespace, twin: object, result: object) -> Non
     window and per 50 us segment against the output's noise floor; the change flag (assimilating)."""
     residual, output = result.twin_residual_rms, result.twin_output_rms
     if not (result.twin_samples and output):
-        print(f"  twin residual                    none compared (twin {twin.name})")
+        print(f"  twin residual                    none compared (twin {twin.name}): the twin took no sample of "
+              "the output; its [ERROR] line, if any, says why")  # fmt: skip
         return
     kind = "forecast residual" if args.assimilate else "residual"
     print(f"  twin {kind} rms{' ' * (27 - len(kind))}{residual:.4g} m/s = {residual / output:.3g} x the output rms "
@@ -281,6 +284,39 @@ def _twin_scene(args: argparse.Namespace, scene: object, lab: object) -> object:
     if twin.default_solver.method != "verlet":
         raise SceneError("solver.method", twin.default_solver.method, "the twin steps with verlet")
     return twin
+
+
+def _twin_parameters(args: argparse.Namespace, twin: object, source: tuple | None) -> dict | None:
+    """The twin node's parameters ({"assimilate": True} with --assimilate); with a file source, its record checked
+    first as `granchain twin` checks it (a rate the twin cannot sample is one line, not a run that compares
+    nothing), and a record shorter than the node's noise-floor estimate (its first NOISE_SAMPLES samples of each
+    channel) gets its floors from the whole record, as `granchain twin` takes them (-p twin:output_noise wins)."""
+    parameters = {"assimilate": True} if args.assimilate else None
+    if twin is None or source is None or source[0] != "file":
+        return parameters
+    from ..io.records import read_record
+    from ..nodes.twin import NOISE_SAMPLES
+
+    record = read_record(source[1], args.sensitivity)
+    rate, output_rate = record.sample_rate, twin.output_rate
+    ratio = output_rate / rate
+    if not args.assimilate and (abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1):
+        every = (twin.raw.get("output") or {}).get("every", 1)
+        raise SceneError("output.every", every, f"must make the twin's output rate ({output_rate:g} Hz) a whole "
+                         f"multiple of {source[1]}'s rate ({rate:g} Hz)")  # fmt: skip
+    if args.assimilate:
+        from ..analysis.calibration.data import noise_floor
+        from .twin import check_twin_rate
+
+        check_twin_rate(twin, rate)
+        shortest = min(len(record.channels.get(c, ())) for c in ("input", "output"))
+        if shortest < NOISE_SAMPLES:
+            floors = {f"{c}_noise": noise_floor(record.channels.get(c, np.zeros(0)), rate) for c in ("output", "input")}
+            if not all(np.isfinite(v) and v > 0 for v in floors.values()):
+                raise FileError(f"{source[1]}: the noise floor of its {shortest} samples cannot be estimated (a flat "
+                                "or too short channel): the assimilating twin needs it")  # fmt: skip
+            parameters.update({k: float(v) for k, v in floors.items()})
+    return parameters
 
 
 def _rerun_parameters(args: argparse.Namespace) -> dict | None:
