@@ -82,7 +82,7 @@ _TOP_KEYS = (
     "duration",
     "output",
     "vibrometer",
-    "calibration",  # provenance of a calibrated scene (granchain calibrate); read, kept, not checked
+    "calibration",  # provenance of a calibrated scene (granchain calibrate); read, kept, its window checked
     "design",  # provenance of a designed scene (granchain design); read, kept, not checked
 )
 
@@ -549,6 +549,8 @@ def _recorded(data: dict, effects_raw: list[str], default_solver: Solver, every:
         raw["horn"]["drive"]["measured"] = measured.path
     if data.get("calibration") is not None and not isinstance(data["calibration"], dict):
         raise SceneError("calibration", data["calibration"], "is the provenance granchain calibrate writes: a mapping")
+    if (raw.get("calibration") or {}).get("window") is not None:  # the twin's summaries read it: a number of seconds
+        raw["calibration"]["window"] = _number(raw["calibration"]["window"], "calibration.window", "s", 0.0)
     if data.get("design") is not None and not isinstance(data["design"], dict):
         raise SceneError("design", data["design"], "is the provenance granchain design writes: a mapping")
     if "contact_damping" in effects:
