@@ -184,7 +184,11 @@ def _copy_salvage(
                 lost += 1
     for record in metadata:
         if record.name != "rosbag2":  # the source's own is of what it held: a new one below, of what was salvaged
-            writer.add_metadata(record.name, dict(record.metadata))
+            data = dict(record.metadata)
+            if record.name == "granchain_recording":  # its simulated span is the source's, not the salvage's
+                data.pop("simulated_start", None)
+                data.pop("simulated_end", None)
+            writer.add_metadata(record.name, data)
     writer.add_metadata("granchain_recovery", {
         "recovered_from": str(source), "messages": str(kept), "intact_chunks": str(scan.chunks),
         "damaged_chunks": str(scan.damaged_chunks), "lost_messages": str(lost),
