@@ -120,8 +120,6 @@ def _calibrate(args: argparse.Namespace) -> int:
     scene = calibration_scene(base, rate, samples / rate, drive)
     data = _data(record, prepared, samples + 1, base.drive.frequency)
     say = _status()
-    print(f"record {record.path}: {record.samples} samples at {rate:g} Hz, channels {', '.join(record.channels)}; "
-          f"base scene {base.name}, drive {args.drive}")  # fmt: skip
     global_evaluate = None
     client = cluster = None
     try:
@@ -141,6 +139,9 @@ def _calibrate(args: argparse.Namespace) -> int:
 
             close_client(client, cluster)
     say(None)
+    # after the fit: a record or key it refuses (too short, not a numeric key) is then its one error line alone
+    print(f"record {record.path}: {record.samples} samples at {rate:g} Hz, channels {', '.join(record.channels)}; "
+          f"base scene {base.name}, drive {args.drive}")  # fmt: skip
     for line in result.lines():
         print(line)
     for note in notes:
