@@ -30,6 +30,7 @@ from granchain_msgs.msg import WaveformBlock
 from ..analysis.assimilation import AssimilationSettings, EnsembleTwin, TwinSamples
 from ..analysis.calibration.data import noise_floor
 from ..base.errors import SceneError
+from ..base.numbers import plus_minus
 from ..physics import Block, ChainStepper
 from ..physics.measured import MIN_SAMPLES_PER_PERIOD, DriveStream
 from ..physics.scene import Scene, scene_from_dict, yaml_load
@@ -73,7 +74,7 @@ def twin_metadata(scene: Scene, parameters: dict[str, Any] | None = None) -> dic
     how = (f"assimilating ({parameters.get('members', 32)} members, update every {parameters.get('block', 5)} "
            "samples)" if parameters.get("assimilate") else "open loop")  # fmt: skip
     if calibration:
-        fitted = ", ".join(f"{k} = {v.get('value'):.6g} +/- {v.get('sigma'):.2g}"
+        fitted = ", ".join(f"{k} = {plus_minus(v.get('value'), v.get('sigma'))}"
                            for k, v in (calibration.get("fitted") or {}).items() if isinstance(v, dict))  # fmt: skip
         window = calibration.get("window")
         origin = (f"calibrated from {calibration.get('source', '?')} (sha256 {str(calibration.get('sha256', '?'))[:12]}"

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...base.numbers import plus_minus
 from .noise import Noise
 
 #: Noise draws the input's offset and drift sigmas are estimated from.
@@ -44,8 +45,10 @@ class Level:
     method: str
 
     def line(self) -> str:
-        return (f"{self.channel} offset {self.offset * 1e3:+.4g} mm/s +/- {self.offset_sigma * 1e3:.2g}, drift "
-                f"{self.drift:+.4g} m/s^2 +/- {self.drift_sigma:.2g} ({self.method})")  # fmt: skip
+        offset, drift = plus_minus(self.offset * 1e3, self.offset_sigma * 1e3), plus_minus(self.drift, self.drift_sigma)
+        sign = ("+" if self.offset >= 0 else "", "+" if self.drift >= 0 else "")
+        return (f"{self.channel} offset {sign[0]}{offset.replace(' +/-', ' mm/s +/-', 1)}, drift "
+                f"{sign[1]}{drift.replace(' +/-', ' m/s^2 +/-', 1)} ({self.method})")  # fmt: skip
 
 
 def preburst_line(channel: str, noise: Noise, rate: float) -> str | None:

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ...base.numbers import plus_minus
 from ...physics.scene import Scene
 from .levels import Level
 from .misfit import MisfitTest
@@ -29,7 +30,7 @@ class FittedKey:
         if self.undetermined:
             fitted = f"undetermined ({self.reason})"
         else:
-            fitted = (f"{self.value:.6g} +/- {self.sigma:.2g} (1 sigma, {100 * self.sigma / abs(self.value):.2g}%: "
+            fitted = (f"{plus_minus(self.value, self.sigma)} (1 sigma, {100 * self.sigma / abs(self.value):.2g}%: "
                       f"Jacobian {self.sigma_jacobian:.2g}, input noise {self.sigma_input:.2g})")  # fmt: skip
         bound = " at its search bound" if self.at_bound else ""
         return f"{self.name:24s} start {self.start:<11.6g} fitted {fitted}{bound}; bounds [{self.low:g}, {self.high:g}]"
