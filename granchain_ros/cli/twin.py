@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from typing import TYPE_CHECKING
 
@@ -59,6 +60,8 @@ def settings_from(args: argparse.Namespace) -> AssimilationSettings:
 def run(args: argparse.Namespace) -> int:
     if args.out and not str(args.out).endswith(".npz"):
         raise OptionError("--out", args.out, "is an NPZ file: give a name ending in .npz")
+    if args.out and os.path.realpath(args.out) == os.path.realpath(args.source):  # an NPZ export as the source
+        raise OptionError("--out", args.out, "is the record being read (SOURCE): give the output another name")
     settings = settings_from(args)
     with held_outputs([("--out", args.out)]):
         return _replay(args, settings)
@@ -102,7 +105,10 @@ def replay(scene: Scene, rate: float, input_channel: np.ndarray, output_channel:
     check_twin_rate(scene, rate)
     samples = min(len(input_channel) - LOOKAHEAD - 1, len(output_channel) - 1)
     if samples < settings.block + 1:
-        raise FileError(f"the record's {len(output_channel)} samples are too few for the twin")
+        need = f"{settings.block + 1} of the output (--block {settings.block} and one)" if settings.assimilate else \
+            f"{settings.block + 1} of the output"  # fmt: skip
+        raise FileError(f"the record's {len(output_channel)} samples are too few for the twin: it needs {need} and "
+                        f"{LOOKAHEAD + 1} more of the input")  # fmt: skip
     duration = min(scene.duration, samples / rate)
     noise_out = noise_floor(output_channel, rate)
     noise_in = noise_floor(input_channel, rate)

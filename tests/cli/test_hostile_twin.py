@@ -46,6 +46,9 @@ def test_twin_options_records_and_scenes(tmp_path):
     huge[:, 2] = 1.0e300
     slow, huge, tiny, short = csv("slow.csv", slow), csv("huge.csv", huge), csv("tiny.csv", rows[:20]), \
         csv("short.csv", rows[:250])  # fmt: skip
+    export = tmp_path / "s.npz"
+    np.savez(export, t=rows[:, 0], input=rows[:, 1], output=rows[:, 2])
+    kept = export.read_bytes()
     fitted = {"damping": {"value": 0.3817750194764017, "sigma": 0.002}}
     scene = tmp_path / "T.yaml"
     scene.write_text(yaml.safe_dump(twin_scene(tmp_path, session, window=80e-6, fitted=fitted)))
@@ -58,6 +61,7 @@ def test_twin_options_records_and_scenes(tmp_path):
         case(*twin, "--members", "8", expect=("--members", "--assimilate")),  # was ignored (open loop)
         case(*twin, "--block", "3", expect=("--block", "--assimilate")),
         case(*twin, "--seed", "3", expect=("--seed", "--assimilate")),
+        case("twin", export, "--scene", scene, "--out", export, expect=("--out", "SOURCE")),  # it overwrote it
         case("twin", huge, "--scene", scene, "--assimilate", expect="noise floor"),  # was a RuntimeWarning first
         case("twin", session, "--scene", bad_window, expect=("calibration.window", "soon")),  # was a traceback
         case(*rig, "--source", f"file:{session}", "--twin", bad_window, expect="calibration.window"),  # traceback
@@ -90,6 +94,7 @@ def test_twin_options_records_and_scenes(tmp_path):
     ]
     results = run_batch(cases, tmp_path)
     check(cases, results)
+    assert export.read_bytes() == kept  # the record is not its own output
     replay, live = results[-2:]
     assert replay["rc"] == 0 and live["rc"] == 0, (replay, live)
     # the record (59 us) ends before the calibration's window (80 us): no rms is printed as the window's
