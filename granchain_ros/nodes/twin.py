@@ -117,12 +117,20 @@ class TwinParameters(NodeParameters):
 PARAMETERS = TwinParameters.table
 
 
+#: The parameters only the assimilating twin reads.
+ENSEMBLE_PARAMETERS = ("members", "block", "seed", "output_noise", "input_noise")
+
+
 class TwinNode(GranchainNode):
     """The live twin; its parameter is `PARAMETERS` (the table in docs/nodes.md)."""
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("twin", sim_time=False, **kwargs)
         self.params = self.declare_params(TwinParameters)
+        ignored = sorted(set(self.given_parameters()) & set(ENSEMBLE_PARAMETERS)) if not self.params.assimilate else []
+        if ignored:  # as an unknown parameter is: a WARN line, not silence
+            self.get_logger().warning(f"{', '.join(ignored)} ignored: {'they go' if len(ignored) > 1 else 'it goes'} "
+                                      "with assimilate (the open-loop twin has no ensemble)")  # fmt: skip
         text = self.params.scene_yaml
         if not text:
             raise SceneError("scene_yaml", "", "the twin needs its scene (granchain run --twin [CALIBRATED.yaml])")

@@ -5,7 +5,7 @@ The session is written by tests/independent_rig.py (code that shares nothing wit
 5-sphere rig at 10 MHz, 600 samples, fewer than the live twin's noise-floor estimate takes (its first 1024). The
 twin's scene is the rig's own keys (verlet at 1 ns, the record as its measured drive), with a calibration section
 whose window (80 us) is longer than the record. The refused cases and the two runs go in one child process
-(tests/cli/test_hostile_inputs.py's batch); cost about 8 s.
+(tests/cli/test_hostile_inputs.py's batch); cost about 7 s.
 """
 
 from __future__ import annotations
@@ -56,6 +56,7 @@ def test_twin_options_records_and_scenes(tmp_path):
     bad_window.write_text(yaml.safe_dump(twin_scene(tmp_path, session, window="soon")))
     rig = ["run", "paper-6", "--set", "chain.spheres=5"]
     twin = ["twin", session, "--scene", scene]
+    live_rig = [*rig, "--source", f"file:{session}", "--twin", scene]
     cases = [
         case(*twin, "--assimilate", "--seed", "-1", expect=("--seed", "-1", "0 ..")),  # was a numpy traceback
         case(*twin, "--members", "8", expect=("--members", "--assimilate")),  # was ignored (open loop)
@@ -77,11 +78,7 @@ def test_twin_options_records_and_scenes(tmp_path):
         # of fewer samples than its noise-floor estimate takes (it compared nothing and the run said exit 0)
         case(*twin, ok=True),
         case(
-            *rig,
-            "--source",
-            f"file:{session}",
-            "--twin",
-            scene,
+            *live_rig,
             "--assimilate",
             "--record",
             tmp_path / "t.mcap",
@@ -91,11 +88,14 @@ def test_twin_options_records_and_scenes(tmp_path):
             "twin:members:=4",
             ok=True,
         ),  # fmt: skip
+        # an ensemble parameter given to the open-loop twin: a WARN line (it was ignored silently)
+        case(*live_rig, "--", "--ros-args", "-p", "twin:members:=8", ok=True),
     ]
     results = run_batch(cases, tmp_path)
     check(cases, results)
     assert export.read_bytes() == kept  # the record is not its own output
-    replay, live = results[-2:]
+    replay, live, open_loop = results[-3:]
+    assert open_loop["rc"] == 0 and "members ignored: it goes with assimilate" in open_loop["err"], open_loop
     assert replay["rc"] == 0 and live["rc"] == 0, (replay, live)
     # the record (59 us) ends before the calibration's window (80 us): no rms is printed as the window's
     assert (
