@@ -12,7 +12,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser("export", help="write a session's channels as csv, mat, h5 or parquet for lab software")
     p.add_argument("session", metavar="SESSION", help="a session file (.mcap) or a bag folder")
-    p.add_argument("--format", default="h5", metavar="FORMAT", help=f"{FORMAT_HELP} (default h5)")
+    p.add_argument("--format", metavar="FORMAT", help=f"{FORMAT_HELP} (default: the ending of --out, else h5)")
     p.add_argument("--topics", nargs="+", metavar="NAME", help=f"what to export: {', '.join(TOPICS)} "
                    f"(default {' '.join(DEFAULT_TOPICS)}; spectrum and chain_state in h5 and mat)")  # fmt: skip
     p.add_argument("--out", metavar="PATH", help="the file to write (default: SESSION with the format's ending)")
@@ -20,13 +20,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..base.errors import OptionError
     from ..io.exports import FORMATS, check_topics, output_path, read_session_channels, write_export
     from ..io.sessions.common import SessionError
 
-    fmt = args.format.lower().lstrip(".")
-    if fmt not in FORMATS:
-        raise OptionError("--format", args.format, f"is not one of {', '.join(FORMATS)}")
+    fmt = _format(args, FORMATS)
     names = check_topics(args.topics, fmt)
     out = output_path(args.session, fmt, args.out)
     try:
@@ -45,3 +42,22 @@ def run(args: argparse.Namespace) -> int:
         print(f"  gap in {gap.channel}: {gap.samples_missing} samples missing from {gap.start:.9g} s to "
               f"{gap.end:.9g} s (NaN in the file, in its gap table)")  # fmt: skip
     return 0
+
+
+def _format(args: argparse.Namespace, formats: tuple[str, ...]) -> str:
+    """--format, else the one --out's ending names, else h5; a --format that --out's ending contradicts is refused
+    (`--out x.csv` wrote HDF5 under a .csv name)."""
+    import os
+
+    from ..base.errors import OptionError
+
+    ending = os.path.splitext(str(args.out or ""))[1].lower().lstrip(".")
+    named = {"hdf5": "h5"}.get(ending, ending) if ending in (*formats, "hdf5") else None
+    if args.format is None:
+        return named or "h5"
+    fmt = args.format.lower().lstrip(".")
+    if fmt not in formats:
+        raise OptionError("--format", args.format, f"is not one of {', '.join(formats)}")
+    if named is not None and named != fmt:
+        raise OptionError("--out", args.out, f"ends in .{ending}, which is not the --format {fmt} file it would hold")
+    return fmt

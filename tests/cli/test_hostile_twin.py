@@ -89,12 +89,29 @@ def test_twin_options_records_and_scenes(tmp_path):
             ok=True,
         ),  # fmt: skip
         # an ensemble parameter given to the open-loop twin: a WARN line (it was ignored silently)
-        case(*live_rig, "--", "--ros-args", "-p", "twin:members:=8", ok=True),
+        case(*live_rig, "--record", tmp_path / "o.mcap", "--", "--ros-args", "-p", "twin:members:=8", ok=True),
+        # the sessions just recorded: an export whose --out ending is not its format (--out e.csv wrote HDF5 under
+        # that name); innovation and spread of a session whose twin did not assimilate
+        case(
+            "export",
+            tmp_path / "t.mcap",
+            "--topics",
+            "innovation",
+            "spread",
+            "--format",
+            "h5",
+            "--out",
+            tmp_path / "e.csv",
+            expect=("--out", "e.csv", "h5"),
+        ),  # fmt: skip
+        case("export", tmp_path / "o.mcap", "--topics", "innovation", "spread", expect=("/twin/innovation", "o.mcap")),
+        case("export", tmp_path / "t.mcap", "--topics", "innovation", "spread", "--out", tmp_path / "e.csv", ok=True),
     ]
     results = run_batch(cases, tmp_path)
     check(cases, results)
     assert export.read_bytes() == kept  # the record is not its own output
-    replay, live, open_loop = results[-3:]
+    replay, live, open_loop = results[-6:-3]
+    assert results[-1]["rc"] == 0 and (tmp_path / "e.csv").read_text().startswith("# granchain export")  # csv
     assert open_loop["rc"] == 0 and "members ignored: it goes with assimilate" in open_loop["err"], open_loop
     assert replay["rc"] == 0 and live["rc"] == 0, (replay, live)
     # the record (59 us) ends before the calibration's window (80 us): no rms is printed as the window's
