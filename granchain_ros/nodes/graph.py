@@ -281,11 +281,13 @@ class _Run:
         self.expected = rig.expected(self.nodes)
         self.add(spectrum_node(scene, self.expected))
         if twin is not None:
-            self.add(twin_node(twin, twin_parameters))
-            if "recorder" in self.nodes:  # the recording holds the twin's scene and its provenance
-                from .twin import twin_metadata
+            built = self.add(twin_node(twin, twin_parameters)).params
+            if "recorder" in self.nodes:  # the recording holds the twin's scene, its provenance, how it ran
+                from .twin import ENSEMBLE_PARAMETERS, twin_metadata
 
-                self.nodes["recorder"].add_metadata("granchain_twin", twin_metadata(twin, twin_parameters))
+                ran = {"assimilate": built.assimilate}  # as the node took them (-p twin:members:=... included)
+                ran.update({k: getattr(built, k) for k in ENSEMBLE_PARAMETERS} if built.assimilate else {})
+                self.nodes["recorder"].add_metadata("granchain_twin", twin_metadata(twin, ran))
         unknown_parameters(list(self.nodes.values()))  # every node is there: what none of them has is said now
         started_ok = _drive(self.managed, ("configure", "activate"), self.collector.errors)
         generator = self.nodes.get("function_generator")

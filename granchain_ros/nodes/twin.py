@@ -77,8 +77,9 @@ def twin_metadata(scene: Scene, parameters: dict[str, Any] | None = None) -> dic
         fitted = ", ".join(f"{k} = {plus_minus(v.get('value'), v.get('sigma'))}"
                            for k, v in (calibration.get("fitted") or {}).items() if isinstance(v, dict))  # fmt: skip
         window = calibration.get("window")
+        span = f"window {window * 1e6:.1f} us" if window else "no window recorded"
         origin = (f"calibrated from {calibration.get('source', '?')} (sha256 {str(calibration.get('sha256', '?'))[:12]}"
-                  f", window {window * 1e6 if window else float('nan'):.1f} us: {fitted})")  # fmt: skip
+                  f", {span}: {fitted})")  # fmt: skip
     else:
         origin = "not calibrated (no calibration section)"
     return {"summary": f"{scene.name}, {origin}, {how}", "scene": scene.to_yaml(),

@@ -143,6 +143,7 @@ def _salvage_claims_no_span_it_lost(session, folder):
     whole = say("inspect", session)
     assert "simulated time 0.0 .. 60" in whole.splitlines()[0], whole
     assert "damping = 0.3818 +/- 0.002" in whole, whole
+    assert "assimilating (4 members" in whole, whole  # as it ran (-p twin:members:=4), not the default's 32
     data = session.read_bytes()
     cut = folder / "cut.mcap"
     cut.write_bytes(data[: len(data) * 3 // 10])
