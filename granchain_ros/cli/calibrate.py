@@ -61,7 +61,9 @@ def run(args: argparse.Namespace) -> int:
         return _drive_gain(args)
     if not args.fit:
         raise OptionError("--fit", None, "name the scene keys to fit, e.g. --fit damping precompression")
-    with held_outputs([("--out", args.out)], folders=[("--report", args.report)]):
+    # the scene is written under --out, or beside it as NAME.undetermined.yaml: both checked before the fit
+    aside = undetermined_path(args.out) if args.out else None
+    with held_outputs([("--out", args.out), ("--out", aside)], folders=[("--report", args.report)]):
         return _calibrate(args)
 
 

@@ -52,6 +52,7 @@ def test_twin_options_records_and_scenes(tmp_path):
     fitted = {"damping": {"value": 0.3817750194764017, "sigma": 0.002}}
     scene = tmp_path / "T.yaml"
     scene.write_text(yaml.safe_dump(twin_scene(tmp_path, session, window=80e-6, fitted=fitted)))
+    (tmp_path / "U.undetermined.yaml").mkdir()
     bad_window = tmp_path / "W.yaml"
     bad_window.write_text(yaml.safe_dump(twin_scene(tmp_path, session, window="soon")))
     rig = ["run", "paper-6", "--set", "chain.spheres=5"]
@@ -74,6 +75,18 @@ def test_twin_options_records_and_scenes(tmp_path):
         # calibrate's refusals are the one line alone (the record's line was printed before them)
         case("calibrate", short, "--scene", "paper-6", "--fit", "damping", expect=("short.csv", "3 drive periods")),
         case("calibrate", session, "--scene", "paper-6", "--fit", "nosuchkey", expect="nosuchkey"),
+        # where an undetermined fit would write (NAME.undetermined.yaml) checked before the fit, not after it
+        case(
+            "calibrate",
+            session,
+            "--scene",
+            "paper-6",
+            "--fit",
+            "damping",
+            "--out",
+            tmp_path / "U.yaml",
+            expect=("U.undetermined.yaml", "is a folder"),
+        ),  # fmt: skip
         # valid: the twin on a record shorter than its calibration's window; the live assimilating twin on a record
         # of fewer samples than its noise-floor estimate takes (it compared nothing and the run said exit 0)
         case(*twin, ok=True),
