@@ -30,6 +30,7 @@ from granchain_msgs.msg import WaveformBlock
 from ..analysis.assimilation import AssimilationSettings, EnsembleTwin, TwinSamples
 from ..analysis.calibration.data import noise_floor
 from ..base.errors import SceneError
+from ..base.numbers import plus_minus
 from ..physics import Block, ChainStepper
 from ..physics.measured import MIN_SAMPLES_PER_PERIOD, DriveStream
 from ..physics.scene import Scene, scene_from_dict, yaml_load
@@ -73,11 +74,12 @@ def twin_metadata(scene: Scene, parameters: dict[str, Any] | None = None) -> dic
     how = (f"assimilating ({parameters.get('members', 32)} members, update every {parameters.get('block', 5)} "
            "samples)" if parameters.get("assimilate") else "open loop")  # fmt: skip
     if calibration:
-        fitted = ", ".join(f"{k} = {v.get('value'):.6g} +/- {v.get('sigma'):.2g}"
+        fitted = ", ".join(f"{k} = {plus_minus(v.get('value'), v.get('sigma'))}"
                            for k, v in (calibration.get("fitted") or {}).items() if isinstance(v, dict))  # fmt: skip
         window = calibration.get("window")
+        span = f"window {window * 1e6:.1f} us" if window else "no window recorded"
         origin = (f"calibrated from {calibration.get('source', '?')} (sha256 {str(calibration.get('sha256', '?'))[:12]}"
-                  f", window {window * 1e6 if window else float('nan'):.1f} us: {fitted})")  # fmt: skip
+                  f", {span}: {fitted})")  # fmt: skip
     else:
         origin = "not calibrated (no calibration section)"
     return {"summary": f"{scene.name}, {origin}, {how}", "scene": scene.to_yaml(),
@@ -116,12 +118,20 @@ class TwinParameters(NodeParameters):
 PARAMETERS = TwinParameters.table
 
 
+#: The parameters only the assimilating twin reads.
+ENSEMBLE_PARAMETERS = ("members", "block", "seed", "output_noise", "input_noise")
+
+
 class TwinNode(GranchainNode):
     """The live twin; its parameter is `PARAMETERS` (the table in docs/nodes.md)."""
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("twin", sim_time=False, **kwargs)
         self.params = self.declare_params(TwinParameters)
+        ignored = sorted(set(self.given_parameters()) & set(ENSEMBLE_PARAMETERS)) if not self.params.assimilate else []
+        if ignored:  # as an unknown parameter is: a WARN line, not silence
+            self.get_logger().warning(f"{', '.join(ignored)} ignored: {'they go' if len(ignored) > 1 else 'it goes'} "
+                                      "with assimilate (the open-loop twin has no ensemble)")  # fmt: skip
         text = self.params.scene_yaml
         if not text:
             raise SceneError("scene_yaml", "", "the twin needs its scene (granchain run --twin [CALIBRATED.yaml])")
