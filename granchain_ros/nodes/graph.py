@@ -281,7 +281,9 @@ class _Run:
         self.expected = rig.expected(self.nodes)
         self.add(spectrum_node(scene, self.expected))
         if twin is not None:
-            built = self.add(twin_node(twin, twin_parameters)).params
+            node = self.add(twin_node(twin, twin_parameters))
+            node.stop_event = self.session.stop  # Ctrl-C stops its feeding between slices (nodes/twin.py)
+            built = node.params
             if "recorder" in self.nodes:  # the recording holds the twin's scene, its provenance, how it ran
                 from .twin import ENSEMBLE_PARAMETERS, twin_metadata
 

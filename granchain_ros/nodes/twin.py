@@ -49,6 +49,11 @@ TWIN_PUBLISHED = {"output": TWIN_OUTPUT_TOPIC, "residual": RESIDUAL_TOPIC, "inno
                   "spread": SPREAD_TOPIC}  # fmt: skip
 #: Samples of a channel the assimilating twin estimates its noise floor from when not given.
 NOISE_SAMPLES = 1024
+#: The assimilating twin feeds its ensemble this many samples of each channel at a time, checking between slices
+#: whether the run is stopping (`stop_event`): a file source's whole record arrives as one block, and 300 us of it
+#: at 256 members is 10 s of work that Ctrl-C would otherwise wait for (64 samples: 0.2-1 s at 256 members). The
+#: numbers do not depend on the slicing.
+FEED_SLICE = 64
 
 
 def twin_scene(scene_yaml: str) -> Scene:
@@ -157,6 +162,7 @@ class TwinNode(GranchainNode):
         self.flagged_at: float | None = None  # s from the twin's t = 0, where the change flag rose (assimilate)
         self.ensemble: EnsembleTwin | None = None
         self._held = {"input": [], "output": []}  # samples held until the noise floors are estimated (assimilate)
+        self.stop_event: Any = None  # a threading.Event set when the run stops (nodes/graph.py): feeding stops there
         self._sequence = {key: 0 for key in TWIN_PUBLISHED}
         self._pubs = {key: self.create_publisher(WaveformBlock, topic, stream_qos())
                       for key, topic in TWIN_PUBLISHED.items()}  # fmt: skip
@@ -311,23 +317,32 @@ class TwinNode(GranchainNode):
         for key, samples in (("input", inputs), ("output", outputs)):
             if samples is not None:
                 self._held[key].append(samples)
-        if self.ensemble is None and not self._start_ensemble():
+        if self.stopping or (self.ensemble is None and not self._start_ensemble()):
             return
         held = {key: np.concatenate(pieces) if pieces else np.zeros(0) for key, pieces in self._held.items()}
         self._held = {"input": [], "output": []}
-        try:
-            out = self.ensemble.feed(held["input"], held["output"])
-        except Exception as exc:  # a non-finite state: report, stay up
-            self.report(ERROR, f"the assimilating twin stopped at sample {self.ensemble.done}: {exc}")
-            self.done = True
-            return
-        if out is not None:
-            self._publish_samples(out)
+        for lo in range(0, max(len(held["input"]), len(held["output"]), 1), FEED_SLICE):
+            if self.stopping:  # the rest is not fed
+                self._held = {key: [samples[lo:]] for key, samples in held.items()}
+                return
+            try:
+                out = self.ensemble.feed(held["input"][lo : lo + FEED_SLICE], held["output"][lo : lo + FEED_SLICE])
+            except Exception as exc:  # a non-finite state: report, stay up
+                self.report(ERROR, f"the assimilating twin stopped at sample {self.ensemble.done}: {exc}")
+                self.done = True
+                return
+            if out is not None:
+                self._publish_samples(out)
         if self.ensemble.done > self.ensemble.last_sample:
             self.done = True
             if self.flagged_at is None:
                 self.report(OK, "done", simulated_time=self.ensemble.done / self.measured_rate,
                             residual_rms=self.residual_rms)  # fmt: skip
+
+    @property
+    def stopping(self) -> bool:
+        """Whether the run this twin is part of is stopping (Ctrl-C): it then feeds its ensemble nothing more."""
+        return self.stop_event is not None and self.stop_event.is_set()
 
     def _start_ensemble(self) -> bool:
         """The ensemble, once the input and output rates agree and the noise floors are known (given or estimated

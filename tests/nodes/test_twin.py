@@ -455,3 +455,50 @@ def test_twin_replay_refuses_a_record_without_an_output_channel_and_run_assimila
     assert "output" in one_line_error(capsys)
     assert main(["run", "paper-3", "--assimilate"]) == 2
     assert "--twin" in one_line_error(capsys, "option error")
+
+
+class _StopAfter:
+    """A stop event that is set once it has been asked `checks` times (the run's Ctrl-C, mid-record)."""
+
+    def __init__(self, checks: int) -> None:
+        self.checks, self.asked = checks, 0
+
+    def is_set(self) -> bool:
+        self.asked += 1
+        return self.asked > self.checks
+
+
+def test_ctrl_c_stops_an_assimilating_twin_between_slices_of_a_whole_record_block(tmp_path, context):
+    """A file source sends its whole record as one block: the twin feeds it FEED_SLICE samples at a time and stops
+    between slices once the run stops, so Ctrl-C does not wait for the whole record's assimilation. What it fed is
+    the whole record's numbers (the offline `assimilate`) up to where it stopped."""
+    from granchain_msgs.msg import WaveformBlock
+    from rclpy.parameter import Parameter
+
+    from granchain_ros.analysis.assimilation import AssimilationSettings, assimilate
+    from granchain_ros.nodes.convert import stamp, to_field
+    from granchain_ros.nodes.twin import FEED_SLICE, TwinNode
+
+    rig = Rig(spheres=5, damping=0.38, precompression=0.0085, q_factor=30.0)
+    session = write_session(tmp_path / "s.csv", rig, 60e-6, seed=3)
+    t, inp, out = np.loadtxt(session, delimiter=",", skiprows=1, unpack=True)
+    data = yaml.safe_load(load_scene("paper-6").to_yaml())
+    data["chain"]["spheres"], data["damping"], data["precompression"] = 5, rig.damping, rig.precompression
+    data["effects"], data["duration"], data["name"] = ["contact_damping", "precompression"], 59.8e-6, "calibrated-5"
+    data["horn"] = {"material": "chrome_steel", "drive": {"measured": str(session), "frequency": 73.0e3}}
+    params = {"scene_yaml": yaml.safe_dump(data), "assimilate": True, "members": 8, "output_noise": 1e-3,
+              "input_noise": 1e-3}  # fmt: skip
+    node = TwinNode(context=context, parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
+    try:
+        node.stop_event = _StopAfter(4)  # asked once per block (2), then before each slice: 2 slices fed
+        for on_block, samples in ((node._on_output, out), (node._on_input, inp)):
+            msg = WaveformBlock(sequence=0, sample_rate=RATE, quantity="velocity", unit="m/s",
+                                source=WaveformBlock.SOURCE_MEASURED, samples=to_field(samples))  # fmt: skip
+            msg.header.stamp = stamp(0.0)
+            on_block(msg)
+        fed = len(node.residual)
+        assert FEED_SLICE < fed <= 2 * FEED_SLICE < len(t) - FEED_SLICE  # it stopped: most was not fed
+        offline, _ = assimilate(node.scene, RATE, inp, out, 1e-3, 1e-3, AssimilationSettings(members=8))
+        assert np.array_equal(node.residual, offline.residual[:fed])
+    finally:
+        node.destroy_node()
