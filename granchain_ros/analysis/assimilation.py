@@ -49,13 +49,19 @@ CUSUM_RATIO = 2.0
 OFFSET_DRIFT = 0.5
 
 
+#: Output samples `inflation` is stated per: an update of a `block` samples inflates by inflation^(block / this),
+#: so a smaller block does not compound it faster (per update, 1.05 every sample or two grew the directions the
+#: updates do not shrink until the members ran off, residuals of 1e4-1e15 m/s at --block 1 and 2).
+INFLATION_SAMPLES = 5
+
+
 @dataclass(frozen=True)
 class AssimilationSettings:
     """How the ensemble twin runs (docs/twin.md, "Assimilation")."""
 
     members: int = 32
     block: int = 5  # output samples per update
-    inflation: float = 1.05  # multiplicative, on the anomalies before each update
+    inflation: float = 1.05  # multiplicative, on the anomalies, per INFLATION_SAMPLES output samples
     seed: int = 0  # of the members' drive noise
     assimilate: bool = True  # False: one member on the record alone (the open-loop twin; no change detector)
     cusum_threshold: float = 40.0  # the NIS CUSUM's level for the change flag (log-likelihood units)
@@ -119,10 +125,14 @@ class ChangeDetector:
         return max(self.nis / self.settings.cusum_threshold, max(self.up, self.down) / self.settings.offset_threshold)
 
     def add(self, nis: float, dof: int, offset_z: float, sample: int) -> float:
-        """Take one block's statistics (its last sample `sample`); the level after it."""
-        self.nis = max(0.0, self.nis + cusum_increment(nis, dof))
-        self.up = max(0.0, self.up + offset_z - OFFSET_DRIFT)
-        self.down = max(0.0, self.down - offset_z - OFFSET_DRIFT)
+        """Take one block's statistics (its last sample `sample`); the level after it. A non-finite statistic (the
+        members ran off) raises the flag: max(0, nan) would reset the CUSUM and hide it."""
+        if math.isfinite(nis) and math.isfinite(offset_z):
+            self.nis = max(0.0, self.nis + cusum_increment(nis, dof))
+            self.up = max(0.0, self.up + offset_z - OFFSET_DRIFT)
+            self.down = max(0.0, self.down - offset_z - OFFSET_DRIFT)
+        else:
+            self.nis = math.inf
         level = self.level
         if self.flagged_at is None and level >= 1.0:
             self.flagged_at = sample
@@ -230,6 +240,7 @@ class EnsembleTwin:
         self.done = 0  # output samples the twin has given (sample 0: the chain at rest)
         self.detector = ChangeDetector(self.settings)
         self._filled = 0  # drive table entries filled (slopes and displacements)
+        self._inflation = self.settings.inflation ** (self.settings.block / INFLATION_SAMPLES)  # per update
 
     @property
     def flagged_at(self) -> int | None:
@@ -297,7 +308,7 @@ class EnsembleTwin:
         d = y - mean
         r2 = self.output_noise**2
         if self.settings.assimilate:
-            anomalies = (predicted - mean) * self.settings.inflation
+            anomalies = (predicted - mean) * self._inflation
             spread2 = np.sum(anomalies**2, axis=0) / (m.count - 1)
             s = anomalies.T @ anomalies / (m.count - 1) + r2 * np.eye(len(y))
             nis = float(d @ np.linalg.solve(s, d))
@@ -321,7 +332,7 @@ class EnsembleTwin:
         offsets = m.tables[:, 2, last]
         states = np.hstack([m.u, m.v, offsets[:, None]])
         x_mean = states.mean(axis=0)
-        x_anom = (states - x_mean) * self.settings.inflation
+        x_anom = (states - x_mean) * self._inflation
         r2 = self.output_noise**2
         a = (count - 1) * np.eye(count) + y_anomalies @ y_anomalies.T / r2
         lam, vec = np.linalg.eigh(a)

@@ -17,6 +17,7 @@ from independent_rig import Rig, integrate, write_changed_session, write_session
 
 from granchain_ros.analysis.assimilation import (
     AssimilationSettings,
+    ChangeDetector,
     EnsembleTwin,
     assimilate,
     cusum_increment,
@@ -133,6 +134,26 @@ def test_assimilating_twin_stays_at_the_noise_through_the_clatter_where_the_open
     assert max(x for _, _, x in summary.segments) <= 1.5 * no, summary.lines()
     assert 0.5 < rms(assimilated.innovation) < 1.5  # the ensemble's spread is its real error, about
     assert twin.flagged_at is None
+
+
+@pytest.mark.parametrize("block", [1, 2])
+def test_small_blocks_inflate_per_sample_and_stay_at_the_noise(tmp_path, block):
+    """The inflation is per 5 output samples: with an update every sample or two the forecast stays within 1.5
+    floors over 100 us of the 5-sphere session (1.05 per update compounded on the directions the updates do not
+    shrink: the members ran off, 1e2-1e8 floors in the first 50 us, exit 0). About 5 s each."""
+    session = write_session(tmp_path / "s5.csv", RIG5, duration=100e-6, seed=1)
+    inp, out = read(session)
+    samples, twin, no = run_twin(twin_scene(RIG5, 99.8e-6, session), inp, out, block=block)
+    assert rms(samples.residual) <= 1.5 * no, rms(samples.residual) / no
+    assert twin.flagged_at is None
+
+
+def test_a_non_finite_statistic_raises_the_change_flag():
+    """max(0, nan) is 0: a NaN NIS (members run off) would reset the CUSUM and hide the loss; it flags instead."""
+    detector = ChangeDetector(AssimilationSettings())
+    assert detector.add(3.0, 5, 0.1, 10) < 1.0 and detector.flagged_at is None
+    assert detector.add(float("nan"), 5, 0.0, 15) >= 1.0 and detector.flagged_at == 15
+    assert detector.add(3.0, 5, 0.1, 20) >= 1.0 and detector.flagged_at == 15
 
 
 def test_a_damping_that_changes_halfway_raises_the_change_flag_within_50_us(tmp_path):
