@@ -61,7 +61,7 @@ class AssimilationSettings:
 
     members: int = 32
     block: int = 5  # output samples per update
-    inflation: float = 1.05  # multiplicative, on the anomalies, per INFLATION_SAMPLES output samples
+    inflation: float = 1.02  # multiplicative, on the anomalies, per INFLATION_SAMPLES output samples
     seed: int = 0  # of the members' drive noise
     assimilate: bool = True  # False: one member on the record alone (the open-loop twin; no change detector)
     cusum_threshold: float = 40.0  # the NIS CUSUM's level for the change flag (log-likelihood units)

@@ -148,6 +148,17 @@ def test_small_blocks_inflate_per_sample_and_stay_at_the_noise(tmp_path, block):
     assert twin.flagged_at is None
 
 
+def test_an_unseen_8_sphere_session_stays_at_the_noise(tmp_path):
+    """8 spheres (lambda 0.30 N s/m, F0 10 mN, Q 35; 300 us, 1 mm/s), the twin on the rig's keys: within 1.5 floors
+    over the record (at an inflation of 1.05 per 5 samples: 2.08 floors; docs/unseen). About 8 s."""
+    rig = Rig(spheres=8, damping=0.30, precompression=0.010, q_factor=35.0)
+    session = write_session(tmp_path / "s8.csv", rig, seed=1)
+    inp, out = read(session)
+    samples, twin, no = run_twin(twin_scene(rig, 299.8e-6, session), inp, out)
+    assert rms(samples.residual) <= 1.5 * no, rms(samples.residual) / no
+    assert twin.flagged_at is None
+
+
 def test_a_non_finite_statistic_raises_the_change_flag():
     """max(0, nan) is 0: a NaN NIS (members run off) would reset the CUSUM and hide the loss; it flags instead."""
     detector = ChangeDetector(AssimilationSettings())
