@@ -1,13 +1,14 @@
 import json, math, subprocess, sys, time, os
 from pathlib import Path
 import numpy as np, yaml
-sys.path.insert(0, "/work/wt-unseen/tests")
+REPO = Path(__file__).resolve().parents[2]  # these scripts run from any folder of a checkout
+sys.path.insert(0, str(REPO / "tests"))
 from independent_rig import Artefacts, Rig, integrate, write_lab_session, write_changed_session, write_session  # noqa
-PY = "/work/main/.venv/bin/python"
-ENV = dict(os.environ, PYTHONPATH="/work/wt-unseen", ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", MPLBACKEND="Agg",
-           NUMBA_CACHE_DIR="/work/wt-unseen/build/numba-cache", GRANCHAIN_CACHE="/work/wt-unseen/build/reference-cache",
+PY = sys.executable
+ENV = dict(os.environ, PYTHONPATH=str(REPO), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", MPLBACKEND="Agg",
+           NUMBA_CACHE_DIR=str(REPO / "build/numba-cache"), GRANCHAIN_CACHE=str(REPO / "build/reference-cache"),
            ROS_DOMAIN_ID="46")
-D = Path("/work/wt-unseen/build/unseen")
+D = REPO / "build" / "twin_checks"
 
 def run(args):
     t0 = time.time()
