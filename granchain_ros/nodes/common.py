@@ -110,6 +110,10 @@ EXIT_INTERRUPTED = 130
 STRICT_PARAMETERS = "strict_parameters"
 #: Set by `spin_node`: this process runs one node (its executable), so every parameter given is meant for it.
 _ONE_NODE_PROCESS = False
+#: Set once a node executable (spin_node) is stopping on a signal: its clean-up then takes the safe state without
+#: announcing a lifecycle transition (rclpy's own signal handler shuts the context down meanwhile, and a
+#: transition caught half-way logged "Failed to complete transition 7, current state is (4, 'finalized')").
+_STOPPING_ON_A_SIGNAL = False
 
 
 class GranchainNode(Node):
@@ -447,9 +451,9 @@ class ManagedNode(LifecycleNodeMixin, GranchainNode):
         state_machine = getattr(self, "_state_machine", None)  # absent when the parameters were refused
         running = (State.PRIMARY_STATE_UNCONFIGURED, State.PRIMARY_STATE_INACTIVE, State.PRIMARY_STATE_ACTIVE)
         if state_machine is not None and state_machine.current_state[0] in running:
-            if self.context.ok():
+            if self.context.ok() and not _STOPPING_ON_A_SIGNAL:
                 self.drive("shutdown")
-            else:  # the context is shut down (Ctrl-C): no transition can be announced; the safe state all the same
+            else:  # Ctrl-C: the context is (being) shut down, no transition can be announced; the safe state still
                 self.close_instrument()
         super().destroy_node()
 
@@ -535,6 +539,7 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
 
     from ..base.env import set_environment_defaults
 
+    global _ONE_NODE_PROCESS, _STOPPING_ON_A_SIGNAL
     set_environment_defaults()  # DDS on loopback unless the user says otherwise
     _interrupt_by_raising()
     try:
@@ -548,7 +553,6 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
     try:
         # The executor first: a Ctrl-C right after the node's first report must not land in its constructor.
         executor = rclpy.get_global_executor()
-        global _ONE_NODE_PROCESS
         _ONE_NODE_PROCESS = True
         node = factory()
         rclpy.spin(node, executor)
@@ -556,12 +560,13 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
         print(f"granchain: {exc.line()}", file=sys.stderr)
         return 2
     except (KeyboardInterrupt, ExternalShutdownException):  # from its first report on, the node is up: a clean stop
-        pass
+        _STOPPING_ON_A_SIGNAL = True
     except Exception:
         # rclpy's Ctrl-C handler shuts the context down; an executor building its wait set at that moment raises
         # RCLError ("the given context is not valid"): that is the same Ctrl-C, not a failure.
         if rclpy.ok():
             raise
+        _STOPPING_ON_A_SIGNAL = True
     finally:
         _ignore_signals()  # the clean-up below is not cut short by a second signal (SIGTERM to the group after ^C)
         if node is not None:
