@@ -145,8 +145,9 @@ def test_an_interrupted_regime_map_keeps_its_rows_draws_nothing_and_exits_130(tm
                              "--workers", "1", "--out", str(tmp_path)], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE)  # fmt: skip
     seen = b""
-    # Wait for a state, not a time: the first sweep has finished a row (its progress bar shows more than 0%).
-    while not [m for m in re.findall(rb"regime map \[[^\]]*\]\s+([0-9.]+)%", seen) if float(m) > 0.0]:
+    # Wait for a state, not a time: the first sweep has finished a row and not yet all (its bar shows more than 0%
+    # and less than 100%: a signal after its last row would land between the two sweeps, not in the first).
+    while not [m for m in re.findall(rb"regime map \[[^\]]*\]\s+([0-9.]+)%", seen) if 0.0 < float(m) < 100.0]:
         chunk = os.read(proc.stderr.fileno(), 4096)
         assert chunk, seen
         seen += chunk
@@ -154,7 +155,9 @@ def test_an_interrupted_regime_map_keeps_its_rows_draws_nothing_and_exits_130(tm
     out, err = proc.communicate(timeout=120)
     lines = (seen + err).decode().replace("\r", "\n").splitlines()
     assert proc.returncode == 130, lines
-    (last,) = [line for line in lines if line.startswith("granchain: interrupted")]
+    said = [line for line in lines if line.startswith("granchain: interrupted")]
+    assert len(said) == 1, lines
+    last = said[0]
     assert "regime_map.parquet keeps the" in last and "the same command goes on from there" in last
     assert not (tmp_path / "regime_map.md").exists() and not (tmp_path / "regime_map.png").exists()
     assert not (tmp_path / "regime_map_sustained.parquet").exists()  # the second sweep never started
