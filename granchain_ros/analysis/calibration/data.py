@@ -12,7 +12,7 @@ import numpy as np
 from ...physics.measured import SampledDrive
 from ...physics.scene import Scene, scene_from_dict
 from .levels import Level, input_level, preburst_line, without_ramp
-from .noise import Noise, estimate_noise
+from .noise import Noise, estimate_noise, spectral_level
 
 #: Noise floors above which an output sample counts as the first impulse.
 ARRIVAL_FLOORS = 6.0
@@ -34,7 +34,7 @@ def noise_floor(signal: np.ndarray, sample_rate: float) -> float:
     if len(x) < 32:
         return float("nan")
     with np.errstate(over="ignore", invalid="ignore"):  # a channel of absurd values (1e300): an infinite estimate
-        estimates = [_quiet_start_noise(x), _spectral_noise(x, sample_rate)]
+        estimates = [_quiet_start_noise(x), spectral_level(x, sample_rate)]
     estimates = [e for e in estimates if math.isfinite(e) and e > 0]
     return min(estimates) if estimates else float("nan")
 
@@ -59,14 +59,6 @@ def _quiet_start_noise(x: np.ndarray) -> float:
     if end < NOISE_SAMPLES:
         return float("nan")
     return float(np.std(np.diff(x[:end]))) / math.sqrt(2.0)
-
-
-def _spectral_noise(x: np.ndarray, sample_rate: float) -> float:
-    w = np.hanning(len(x))
-    spectrum = np.abs(np.fft.rfft((x - x.mean()) * w)) ** 2 / float(w @ w)
-    f = np.fft.rfftfreq(len(x), 1.0 / sample_rate)
-    band = (f >= sample_rate / 4) & (f < sample_rate / 2)
-    return float(math.sqrt(np.mean(spectrum[band]))) if band.any() else float("nan")
 
 
 def first_arrival(output: np.ndarray, noise: float) -> int | None:
