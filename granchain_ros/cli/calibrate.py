@@ -188,10 +188,12 @@ def undetermined_path(out: str) -> str:
 def _prepared(record: Record, base: Scene) -> Any:
     """The record's channels made lab-grade (`calibration.data.prepare`), None without an input channel."""
     from ..analysis.calibration.data import prepare
+    from ..analysis.calibration.fit import refuse_unusable_channel
 
     if "input" not in record.channels:
         return None
-    check_channels(record)
+    for name, x in record.channels.items():
+        refuse_unusable_channel(name, x, f"{record.path}: ")
     return prepare(record.channels["output"], record.channels["input"], record.sample_rate, base.drive.frequency)
 
 
@@ -204,19 +206,6 @@ def _data(record: Record, prepared: Any, n: int, frequency: float) -> Any:
     return Data(record.channels["output"][:n], record.sample_rate, input=prepared.input[:n],
                 output_model=prepared.output_model, input_model=prepared.input_model,
                 input_level=prepared.input_level, frequency=frequency)  # fmt: skip
-
-
-def check_channels(record: Record) -> None:
-    """A record whose channels cannot determine anything is refused with one line: non-finite or flat samples."""
-    import numpy as np
-
-    for name, x in record.channels.items():
-        bad = int(np.count_nonzero(~np.isfinite(x)))
-        if bad:
-            raise FileError(f"{record.path}: the {name} channel has {bad} non-finite samples (NaN or Inf)")
-        if len(x) and float(np.ptp(x)) == 0.0:
-            raise FileError(f"{record.path}: the {name} channel is flat (every sample {float(x[0]):g} m/s): it "
-                            "cannot determine the keys")  # fmt: skip
 
 
 def _dask_evaluator(client: Any) -> Any:

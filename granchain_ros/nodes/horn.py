@@ -32,7 +32,7 @@ from granchain_msgs.msg import DriveSchedule, TipMotion, ToneBurst
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 
-from ..base.errors import FileError, InputError, ParameterError
+from ..base.errors import InputError, ParameterError
 from ..physics.drive import SCHEDULE_COLUMNS, HornDrive
 from ..physics.drive import ToneBurst as Burst
 from ..physics.measured import SampledDrive, evaluable_steps
@@ -286,9 +286,7 @@ def _read_measured(path: str, sensitivity: float | None) -> SampledDrive:
     from ..io.records import drive_of, read_record
 
     samples = drive_of(read_record(path, sensitivity))
-    bad = ~np.isfinite(samples.velocity)
-    if bad.any():
-        raise FileError(f"{path}: the input channel has {int(bad.sum())} non-finite samples (NaN or Inf)")
+    samples.check_finite()
     return samples
 
 

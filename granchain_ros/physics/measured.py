@@ -128,13 +128,18 @@ class SampledDrive:
         """The time the record determines the tip over [s]: (samples - 2) / rate (the last sample gives a slope)."""
         return max(0, self.samples - LOOKAHEAD) / self.sample_rate
 
-    def check(self, frequency: float, duration: float, dt: float) -> None:
-        """Refuse (FileError naming the file) what cannot drive `duration` [s] at `frequency` [Hz], step dt [s]."""
-        where = self.source or "the measured drive"
+    def check_finite(self) -> None:
+        """Refuse (FileError naming the file) a record whose tip velocity holds NaN or Inf."""
         bad = ~np.isfinite(self.velocity)
         if bad.any():
-            raise FileError(f"{where}: the input channel has {int(bad.sum())} non-finite samples (NaN or Inf), "
-                            f"the first at sample {int(np.flatnonzero(bad)[0])}")  # fmt: skip
+            first = int(np.flatnonzero(bad)[0])
+            raise FileError(f"{self.source or 'the measured drive'}: the input channel has {int(bad.sum())} "
+                            f"non-finite samples (NaN or Inf), the first at sample {first}")  # fmt: skip
+
+    def check(self, frequency: float, duration: float, dt: float) -> None:
+        """Refuse (FileError naming the file) what cannot drive `duration` [s] at `frequency` [Hz], step dt [s]."""
+        self.check_finite()
+        where = self.source or "the measured drive"
         per_period = self.sample_rate / frequency
         if per_period < MIN_SAMPLES_PER_PERIOD:
             raise FileError(f"{where}: {per_period:.3g} samples per drive period ({self.sample_rate:g} Hz at "

@@ -228,17 +228,23 @@ def _windows(data: Data, frequency: float, full: float) -> list[float]:
 MIN_PERIODS = 3.0
 
 
+def refuse_unusable_channel(name: str, x: np.ndarray, where: str = "") -> None:
+    """A channel that cannot determine anything is refused (FileError, one line, `where` before it): non-finite
+    samples, or every sample the same."""
+    bad = int(np.count_nonzero(~np.isfinite(x)))
+    if bad:
+        raise FileError(f"{where}the {name} channel has {bad} non-finite samples (NaN or Inf): nothing can be fitted")
+    if len(x) and float(np.ptp(x)) == 0.0:
+        raise FileError(f"{where}the {name} channel is flat (every sample {float(x[0]):g} m/s): it cannot determine "
+                        "the keys")  # fmt: skip
+
+
 def _check_data(data: Data, frequency: float) -> None:
     """A record that cannot determine the keys is refused (FileError, one line): a flat channel, fewer than
     `MIN_PERIODS` drive periods, non-finite samples or a noise floor that cannot be estimated."""
     channels = [("output", data.output)] + ([("input", data.input)] if data.input is not None else [])
     for name, x in channels:
-        bad = int(np.count_nonzero(~np.isfinite(x)))
-        if bad:
-            raise FileError(f"the {name} channel has {bad} non-finite samples (NaN or Inf): nothing can be fitted")
-        if len(x) and float(np.ptp(x)) == 0.0:
-            raise FileError(f"the {name} channel is flat (every sample {float(x[0]):g} m/s): it cannot determine the "
-                            "keys")  # fmt: skip
+        refuse_unusable_channel(name, x)
     span = (len(data.output) - 1) / data.rate
     if span < MIN_PERIODS / frequency:
         raise FileError(f"the record covers {span * 1e6:.3g} us, fewer than {MIN_PERIODS:g} drive periods "
