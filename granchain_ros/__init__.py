@@ -12,10 +12,12 @@ def _started_as_a_command() -> bool:
     multiprocessing = sys.modules.get("multiprocessing")
     if multiprocessing is not None and multiprocessing.parent_process() is not None:
         return False  # a worker process (a sweep's Dask worker) that inherited the command's argv
+    given = getattr(sys, "orig_argv", [])
+    if "--multiprocessing-fork" in given:  # a spawned worker, running the command's script as its __mp_main__
+        return False  # (its parent_process() is set only after that script ran)
     name = os.path.basename(sys.argv[0]) if sys.argv else ""
     if name == "granchain" or name.startswith("granchain-"):
         return True
-    given = getattr(sys, "orig_argv", [])
     return any(a == "-m" and b.startswith("granchain_ros.cli") for a, b in zip(given, given[1:], strict=False))
 
 

@@ -465,9 +465,16 @@ class Interrupts:
     follows a SIGINT to the whole process group, cannot cut the saving short. `received` counts
     the signals that came. Outside the main thread (where Python runs no signal handlers) it
     changes nothing.
+
+    Nested blocks (the command's own inside the CLI's) share one stop: once any of them has
+    raised, the enclosing ones only count too, until the outermost block ends. A second signal
+    that comes late, after the inner block saved and ended, therefore cannot cut short the
+    summary the command prints about what it saved.
     """
 
     SIGNALS = ("SIGINT", "SIGTERM")
+    _open = 0  # blocks entered in the main thread and not yet left
+    _stopping = False  # one of them raised: the others only count
 
     def __init__(self, raising: bool = True) -> None:
         self.raising = raising
@@ -476,8 +483,9 @@ class Interrupts:
 
     def _handle(self, signum: int, frame: Any) -> None:
         self.received += 1
-        if self.raising:
+        if self.raising and not Interrupts._stopping:
             self.raising = False
+            Interrupts._stopping = True
             raise KeyboardInterrupt
 
     def saving(self) -> None:
@@ -491,11 +499,16 @@ class Interrupts:
             for name in self.SIGNALS:
                 number = getattr(signal, name)
                 self._previous[number] = signal.signal(number, self._handle)
+            Interrupts._open += 1
         return self
 
     def __exit__(self, *exc: object) -> None:
         import signal
 
-        for number, handler in self._previous.items():
-            signal.signal(number, handler)
-        self._previous.clear()
+        if self._previous:
+            for number, handler in self._previous.items():
+                signal.signal(number, handler)
+            self._previous.clear()
+            Interrupts._open -= 1
+            if Interrupts._open == 0:
+                Interrupts._stopping = False

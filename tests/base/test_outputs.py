@@ -13,6 +13,7 @@ import pytest
 
 from granchain_ros.base.errors import FileError, SweepError
 from granchain_ros.base.outputs import (
+    Interrupts,
     atomic_output,
     atomic_path,
     check_output,
@@ -243,3 +244,26 @@ def test_a_forked_child_does_not_keep_its_parents_lock(tmp_path):
         write_atomic(out, b"ok")
     finally:
         os.kill(child, signal.SIGKILL)
+
+
+def test_a_late_second_signal_after_the_inner_block_saved_is_only_counted():
+    """The CLI's block around a command's own: the command's first signal stops the work; a second
+    one that comes after the command's block ended (while it prints its summary) must not raise."""
+    stopped = False
+    with Interrupts() as outer:
+        try:
+            with Interrupts() as inner:
+                os.kill(os.getpid(), signal.SIGTERM)
+                for _ in range(10_000_000):  # the handler runs between bytecodes: well within this loop
+                    pass
+        except KeyboardInterrupt:
+            stopped = True
+        os.kill(os.getpid(), signal.SIGINT)  # late: the inner block has ended
+        for _ in range(1000):
+            pass
+    assert stopped and inner.received == 1 and outer.received == 1
+    with pytest.raises(KeyboardInterrupt):  # the next command stops on its first signal again
+        with Interrupts():
+            os.kill(os.getpid(), signal.SIGINT)
+            for _ in range(10_000_000):
+                pass

@@ -807,9 +807,11 @@ def test_a_sweep_signalled_with_its_process_group_saves_every_finished_row(tmp_p
     stdout, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 130, stdout + stderr
     assert "Traceback" not in stderr
+    assert "while starting" not in stderr, stderr  # the workers are not entry points that were starting
     from granchain_ros.studies.sweep import read_results
 
     rows = read_results(results)
+    assert " already done, " in stdout, stdout + stderr  # the summary of what was saved
     ran = int(stdout.split(" already done, ")[1].split(" run")[0])
     assert len(rows) == ran and all(r["status"] == "ok" for r in rows)  # every finished row, none failed
     assert (ran == 16) if when == "100.0%" else (4 <= ran < 16)
