@@ -94,20 +94,23 @@ def test_list_shows_nodes_and_topics_with_types_and_counts_but_not_itself(graph,
 
 
 def test_echo_prints_a_custom_type_as_yaml_with_long_arrays_summarised(graph, capsys):
-    code, out, _ = run(capsys, "echo", "/test/state", "--count", "2")
-    assert code == 0
+    # --wait 30: up to 30 s for the publisher to be discovered (each echo is a new participant; the command
+    # answers as soon as it is discovered, and the default 3 s was too short on a loaded CI machine).
+    code, out, err = run(capsys, "echo", "/test/state", "--count", "2", "--wait", "30")
+    assert code == 0, err
     messages = [m for m in yaml.safe_load_all(out) if m]
     assert len(messages) == 2 and messages[1]["sequence"] == messages[0]["sequence"] + 1
     summary = messages[0]["displacement"]
     assert summary == {"length": 30, "first": graph[:8].tolist(), "min": -1.0, "max": 2.0}
     assert messages[0]["spheres"] == 6 and messages[0]["velocity"] == [] and messages[0]["header"]["frame_id"] == ""
-    code, out, _ = run(capsys, "echo", "/test/state", "--count", "1", "--array-items", "30")
+    code, out, err = run(capsys, "echo", "/test/state", "--count", "1", "--array-items", "30", "--wait", "30")
+    assert code == 0, err
     assert [m for m in yaml.safe_load_all(out) if m][0]["displacement"] == graph.tolist()
 
 
 def test_hz_measures_the_arrival_rate(graph, capsys):
-    code, out, _ = run(capsys, "hz", "/test/state", "--duration", "3", "--window", "20")
-    assert code == 0
+    code, out, err = run(capsys, "hz", "/test/state", "--duration", "5", "--window", "20", "--wait", "30")
+    assert code == 0, err
     rates = [float(line.split()[2]) for line in out.splitlines() if line.startswith("average rate:")]
     assert rates and 5.0 < rates[-1] < 60.0  # published every 50 ms; this machine is shared
     assert "window: 21" in out.splitlines()[-2] and "/test/state (granchain_msgs/msg/ChainState)" in out

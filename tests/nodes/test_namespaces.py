@@ -387,10 +387,11 @@ def test_graph_sees_a_namespaced_rig_by_its_full_names(domain, capsys):
         assert main(["graph", "list"]) == 0
         out = capsys.readouterr().out
         assert "  /rig7/function_generator\n" in out and "/rig7/function_generator/burst" in out
-        assert main(["graph", "echo", "/rig7/function_generator/burst", "--count", "1"]) == 0
+        # --wait 30: each command is a new participant; it answers as soon as discovery completes
+        assert main(["graph", "echo", "/rig7/function_generator/burst", "--count", "1", "--wait", "30"]) == 0
         burst = [m for m in yaml.safe_load_all(capsys.readouterr().out) if m][0]
         assert burst["header"]["frame_id"] == "horn_tip" and burst["frequency"] == 73000.0
-        assert main(["graph", "params", "/rig7/function_generator"]) == 0
+        assert main(["graph", "params", "/rig7/function_generator", "--wait", "30"]) == 0
         lines = {line.split()[0]: line for line in capsys.readouterr().out.splitlines()[1:]}
         assert "= True" in lines["autostart"] and "read-only" in lines["autostart"]
     finally:
