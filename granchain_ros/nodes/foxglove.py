@@ -28,8 +28,10 @@ burst (replay and ingest their first message) until then.
 from __future__ import annotations
 
 import json
+import math
 import struct
 import threading
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -107,6 +109,7 @@ class FoxgloveBridge:
         from .recorder import matching_reader_qos, message_class, writer_qos
 
         self.node = node
+        self.last_subscribe = -math.inf  # time.monotonic() of the last subscription a client made
         self.subscribed = threading.Event()  # set once the ROS reader of a channel a client subscribed to is made
         self.subscriptions_made = 0  # client subscriptions seen (on_subscribe)
         self.passed: dict[str, int] = {}  # messages handed to the SDK per topic (some client subscribed)
@@ -120,6 +123,7 @@ class FoxgloveBridge:
                 with bridge._lock:
                     bridge.subscriptions_made += 1
                     bridge._asked.append(channel.topic)
+                    bridge.last_subscribe = time.monotonic()
                 bridge._wake.trigger()  # the executor's thread makes the reader (_read_asked)
 
             def on_unsubscribe(self, client: Any, channel: Any) -> None:
@@ -242,7 +246,18 @@ def publisher_topics(node: Node) -> tuple[dict[str, str], dict[str, Any]]:
     return types, offered
 
 
+#: A client subscribes to the channels it wants one message after another (a waveform and its trace):
+#: `wait_for_client` waits this long after the last one before the run starts [s].
+SUBSCRIBE_SETTLE = 0.3
+
+
 def wait_for_client(bridge: FoxgloveBridge, executor: Any, stop: threading.Event) -> None:
-    """Spin `executor` until a client has subscribed to one of the bridge's channels, or `stop` is set."""
-    while not bridge.subscribed.is_set() and not stop.is_set():
+    """Spin `executor` until a client has subscribed to one of the bridge's channels and no further subscription
+    came for SUBSCRIBE_SETTLE s (so a trace asked for with its waveform gets the first block too), or `stop` is set."""
+    while not stop.is_set():
+        if bridge.subscribed.is_set():
+            with bridge._lock:
+                quiet = time.monotonic() - bridge.last_subscribe >= SUBSCRIBE_SETTLE and not bridge._asked
+            if quiet:
+                return
         executor.spin_once(timeout_sec=0.05)

@@ -237,7 +237,7 @@ def test_a_forked_child_does_not_keep_its_parents_lock(tmp_path):
         assert output_is_held(out)
         proc.send_signal(signal.SIGKILL)
         proc.wait(timeout=30)
-        deadline = time.monotonic() + 10
+        deadline = time.monotonic() + 60  # ends as soon as the lock is released
         while output_is_held(out) and time.monotonic() < deadline:
             time.sleep(0.05)
         assert not output_is_held(out)  # the child (still running) closed its copy of the lock

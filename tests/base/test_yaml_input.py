@@ -102,11 +102,11 @@ def test_an_alias_bomb_is_refused_fast_in_bounded_memory_naming_the_file(tmp_pat
     path = tmp_path / "bomb.yaml"
     path.write_text(SCENE + BOMB)
     tracemalloc.start()
-    start = time.perf_counter()
+    start = time.process_time()  # this process's CPU time: a loaded machine's waits are not counted
     try:
         with pytest.raises(SceneError, match="bomb.yaml: expands to more than .* values through its aliases"):
             load_scene(str(path))
-        elapsed = time.perf_counter() - start
+        elapsed = time.process_time() - start
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()

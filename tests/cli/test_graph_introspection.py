@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import signal
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -82,8 +83,19 @@ def run(capsys, *args: str) -> tuple[int, str, str]:
     return code, captured.out, captured.err
 
 
+def list_until(capsys, shown, deadline: float = 60.0) -> tuple[int, str]:
+    """`graph list` again until `shown(out)` (a state): one listing is 3-6 s of discovery, which a loaded machine's
+    DDS can need more than once for participants in other processes."""
+    end = time.monotonic() + deadline
+    while True:
+        code, out, _ = run(capsys, "list")
+        if code != 0 or shown(out) or time.monotonic() > end:
+            return code, out
+
+
 def test_list_shows_nodes_and_topics_with_types_and_counts_but_not_itself(graph, capsys):
-    code, out, _ = run(capsys, "list")
+    code, out = list_until(capsys, lambda out: "  /function_generator\n" in out and "  /ranged\n" in out
+                           and "/function_generator/burst" in out and "/diagnostics" in out)  # fmt: skip
     assert code == 0
     nodes = out.split("topics (")[0]
     assert "  /function_generator\n" in nodes and "  /ranged\n" in nodes and "granchain_graph" not in out
@@ -146,7 +158,11 @@ def test_a_run_is_seen_only_when_discoverable(domain, capsys):
         # run (3-4 s from its first progress line) did not always do on a fast machine.
         proc = start_run("paper-3", "--duration", "0.5", *flags)
         try:
-            code, out, _ = run(capsys, "list")
+            if seen:  # listed again until the run's nodes show, while it runs
+                code, out = list_until(capsys, lambda out: ("  /chain\n" in out and "/vibrometer/output/velocity"
+                                                            in out) or proc.poll() is not None)  # noqa: B023 # fmt: skip
+            else:
+                code, out, _ = run(capsys, "list")
             alive = proc.poll() is None
         finally:
             proc.send_signal(signal.SIGINT)

@@ -96,7 +96,7 @@ def check(cases: list[dict], results: list[dict]) -> None:
     for c, r in zip(cases, results, strict=True):
         shown = " ".join(c["argv"])
         lines = r["err"].splitlines()
-        if r["seconds"] > SECONDS:
+        if r["seconds"] > (SECONDS if not c["ok"] else 10 * SECONDS):  # a refusal is fast; a valid run may compile
             problems.append(f"{shown}: took {r['seconds']:.1f} s")
         if "np.float" in r["err"] + r["out"] or "np.int" in r["err"] + r["out"]:
             problems.append(f"{shown}: a number printed as numpy's repr: {r['err'][-300:]!r}")
@@ -719,6 +719,11 @@ def wait_for(proc: subprocess.Popen, text: str) -> str:
     return seen
 
 
+def ended_already(proc: subprocess.Popen) -> bool:
+    """Whether the child has exited (not yet reaped): a loaded machine can let it finish before the test's signal."""
+    return os.waitid(os.P_PID, proc.pid, os.WEXITED | os.WNOHANG | os.WNOWAIT) is not None
+
+
 def one_line(err: str, *said: str) -> None:
     lines = err.splitlines()
     assert len(lines) == 1 and lines[0].startswith("granchain: file error: "), err
@@ -780,11 +785,12 @@ def test_a_simulate_signalled_with_its_process_group_saves_and_exits_130(tmp_pat
     proc = granchain("simulate", "paper-3", "--set", "duration=9e-3", "--set", "output.every=1",
                      "--set", "horn.drive.cycles=500", "--out", str(out), start_new_session=True)  # fmt: skip
     wait_for(proc, when)
+    late = ended_already(proc)  # then it finished everything, and says so with exit 0
     os.killpg(proc.pid, sig)
     time.sleep(0.05)
     os.killpg(proc.pid, signal.SIGTERM)  # and a second signal: the saving is not cut short
     stdout, stderr = proc.communicate(timeout=120)
-    assert proc.returncode == 130, stdout + stderr
+    assert proc.returncode == (0 if late else 130), stdout + stderr
     assert "Traceback" not in stderr and f"wrote {out}" in stdout
     data = np.load(out)
     assert data["v"].shape == (len(data["t"]), 3) and np.isfinite(data["v"]).all()
@@ -801,11 +807,12 @@ def test_a_sweep_signalled_with_its_process_group_saves_every_finished_row(tmp_p
     results = tmp_path / "s.parquet"
     proc = granchain("sweep", str(sweep), "--out", str(results), "--workers", "2", start_new_session=True)
     wait_for(proc, when)
+    late = ended_already(proc)  # then it finished every row, and says so with exit 0
     os.killpg(proc.pid, sig)
     time.sleep(0.05)
     os.killpg(proc.pid, signal.SIGTERM)  # the workers too, and a second signal for this process
     stdout, stderr = proc.communicate(timeout=120)
-    assert proc.returncode == 130, stdout + stderr
+    assert proc.returncode == (0 if late else 130), stdout + stderr
     assert "Traceback" not in stderr
     assert "while starting" not in stderr, stderr  # the workers are not entry points that were starting
     from granchain_ros.studies.sweep import read_results

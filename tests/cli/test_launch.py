@@ -356,10 +356,13 @@ def test_a_failing_node_stops_the_others_and_its_exit_code_is_the_launch_s(tmp_p
         "launch:\n"
         "  - node: {pkg: granchain_ros, exec: granchain-function-generator, name: function_generator,\n"
         "           param: [{name: fire_at, value: -1.0}]}\n"
-        "  - node: {exec: sh, name: quitter, args: \"-c 'sleep 4; echo giving up; exit 3'\"}\n"
+        f"  - node: {{exec: sh, name: quitter, args: \"-c 'until [ -e {tmp_path}/go ]; do sleep 0.05; done; "
+        "echo giving up; exit 3'\"}\n"
     )
     launch = Launch(str(path), "--allow-external")  # sh is outside any package
     try:
+        launch.wait_for("armed")  # the generator is up (a state, not a time), then the quitter gives up
+        (tmp_path / "go").touch()
         code = launch.finish(timeout=90)
     finally:
         launch.close()

@@ -20,7 +20,7 @@ from rosbags.rosbag2 import Reader as BagReader
 from rosbags.rosbag2 import StoragePlugin
 from rosbags.rosbag2 import Writer as BagWriter
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
-from runs import start_run
+from runs import start_run, wait_for_progress
 
 from granchain_ros.io.sessions.inspection import inspect_session
 from granchain_ros.io.sessions.reader import iter_session_messages
@@ -154,7 +154,9 @@ def test_existing_recordings_and_folders_are_refused_in_one_line(tmp_path, bag):
 
 def test_two_runs_on_one_recording_never_both_succeed(tmp_path):
     path = tmp_path / "shared.mcap"
-    first = start_run("paper-3", "--duration", "50e-3", "--record", str(path))
+    # 0.5 s simulated (a minute of wall time): still recording while the second run gets through its imports on a
+    # loaded machine; it is stopped below as soon as the second has answered.
+    first = start_run("paper-3", "--duration", "0.5", "--record", str(path))
     try:
         second = granchain("run", "paper-3", "--duration", "1e-5", "--record", str(path), "--overwrite")
         assert f"is being written by another granchain process (pid {first.pid})" in one_line(second)
@@ -356,11 +358,10 @@ def test_a_session_rewritten_by_rosbags_is_complete(bag, tmp_path):
 
 
 def test_recover_salvages_a_killed_bag_with_a_rosbag2_record(tmp_path):
-    import time
 
     killed = tmp_path / "killed"
     proc = start_run("paper-3", "--duration", "50e-3", "--record", str(killed))
-    time.sleep(1.0)
+    wait_for_progress(proc, 25.0)  # a quarter of the run recorded (chunks on disk), three quarters to go
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=30)
     assert (killed / "killed_0.mcap").is_file() and not (killed / "metadata.yaml").exists()
@@ -402,7 +403,7 @@ def test_the_recorder_with_all_records_every_topic_it_can_type_as_it_appears(con
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(recorder)
     executor.add_node(talker)
-    deadline = time.monotonic() + 10.0
+    deadline = time.monotonic() + 60.0  # the loop ends as soon as both topics have 3 messages
     sent = 0
     while time.monotonic() < deadline and (recorder.count("/imu") < 3 or recorder.count("/notes") < 3):
         executor.spin_once(timeout_sec=0.05)

@@ -6,14 +6,13 @@ from __future__ import annotations
 import signal
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
-from runs import start_run
+from runs import start_run, wait_for_progress
 
 from granchain_ros.io.sessions.inspection import inspect_session
 from granchain_ros.io.sessions.recovery import recover
@@ -151,7 +150,7 @@ def test_inspect_prints_bytes_per_topic(paper6, capsys):
 def test_a_killed_compressed_recording_is_salvaged_chunk_by_chunk(tmp_path):
     raw, fixed = tmp_path / "killed.mcap", tmp_path / "recovered.mcap"
     proc = start_run("paper-3", "--duration", "50e-3", "--record", str(raw), "--compression", "zstd")
-    time.sleep(1.5)
+    wait_for_progress(proc, 25.0)  # a quarter of the run recorded (chunks on disk), three quarters to go
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=30)
     recovery = recover(raw, fixed)

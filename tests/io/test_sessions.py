@@ -1,14 +1,13 @@
 """Recording sessions to MCAP: rosbag2 layout, read back by an independent decoder, salvage after SIGKILL."""
 
 import signal
-import time
 
 import numpy as np
 import pytest
 import yaml
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
-from runs import start_run
+from runs import start_run, wait_for_progress
 
 from granchain_ros.cli import main
 from granchain_ros.io.sessions.common import SessionError
@@ -72,7 +71,7 @@ def test_recorded_messages_read_back_with_an_independent_decoder(session):
 def test_a_killed_recording_is_salvaged_chunk_by_chunk(tmp_path):
     raw, fixed = tmp_path / "killed.mcap", tmp_path / "recovered.mcap"
     proc = start_run("paper-3", "--duration", "50e-3", "--record", str(raw))
-    time.sleep(1.0)
+    wait_for_progress(proc, 25.0)  # a quarter of the run recorded (chunks on disk), three quarters to go
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=30)
     with pytest.raises(SessionError, match="recover"):
@@ -104,6 +103,7 @@ def test_bad_session_files_are_named(tmp_path, capsys):
 def test_an_interrupted_recording_is_finished_cleanly(tmp_path, sig):
     path = tmp_path / "stopped.mcap"
     proc = start_run("paper-3", "--duration", "50e-3", "--record", str(path))
+    wait_for_progress(proc, 1.0)  # blocks have been recorded (the first line can show 0% on a loaded machine)
     proc.send_signal(sig)
     proc.communicate(timeout=60)
     assert proc.returncode == 130

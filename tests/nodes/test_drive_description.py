@@ -168,7 +168,7 @@ def test_a_description_that_comes_after_the_chain_passed_its_start_is_late(conte
         assert [m.sequence for m in rig.states[:8]] == list(range(8))
         # Sampled tip motion is refused once the run is described.
         rig.tip.publish(TipMotion(sequence=0, first_step=0, sample_rate=1e9))
-        rig.spin_until(lambda: "sampled tip motion arrived" in rig.chain.health[1], timeout=10.0)
+        rig.spin_until(lambda: "sampled tip motion arrived" in rig.chain.health[1])
         level, message, _ = rig.chain.health
         assert level == DiagnosticStatus.ERROR and "driven by a drive description; ignored" in message
     finally:
@@ -180,8 +180,9 @@ def test_the_decimated_state_is_every_kth_sample_of_the_state_at_its_own_rate(co
     try:
         scene = rig.chain.scene
         rig.drive.publish(description(scene, 0.0, 0, 0.0))
-        rig.spin_until(lambda: rig.chain.done and len(rig.states) * 7777 >= 100_000 and rig.decimated)
-        rig.spin_until(lambda: False, timeout=0.3)  # the last messages
+        # every full-rate sample (10001) and every decimated one (101) has arrived: a state, not a time
+        rig.spin_until(lambda: rig.chain.done and sum(len(m.horn_velocity) for m in rig.states) >= 10001
+                       and sum(len(m.horn_velocity) for m in rig.decimated) >= 101)  # fmt: skip
     finally:
         rig.close()
     full = {name: np.concatenate([from_field(getattr(m, name)) for m in rig.states]) for name in ("velocity",
@@ -222,7 +223,7 @@ def test_the_horn_publishes_one_description_per_schedule_change(context):
             msg = BurstMsg(burst_index=index, frequency=73.0e3, cycles=20, amplitude=1.0e-6, bursts=1)
             msg.header.stamp = stamp(t0)
             bursts.publish(msg)
-            deadline = time.monotonic() + 10.0
+            deadline = time.monotonic() + 60.0  # the loop ends when the burst arrived
             while len(got) <= index and time.monotonic() < deadline:
                 executor.spin_once(timeout_sec=0.02)
         assert [m.sequence for m in got] == [0, 1] and [m.bursts for m in got] == [1, 2]

@@ -40,7 +40,7 @@ class Manager:
         self.executor = SingleThreadedExecutor(context=context)
         self.executor.add_node(node)
         self.executor.add_node(self.client_node)
-        assert self.change.wait_for_service(timeout_sec=5.0) and self.get.wait_for_service(timeout_sec=5.0)
+        assert self.change.wait_for_service(timeout_sec=60.0) and self.get.wait_for_service(timeout_sec=60.0)
 
     def call(self, client, request):  # noqa: ANN001, ANN201
         future = client.call_async(request)

@@ -362,7 +362,7 @@ def test_headers_name_the_measured_point_and_diagnostics_share_one_time_base(rig
     assert {"/rig1/chain", "/rig1/horn", "/rig1/vibrometer", "/rig1/function_generator"} <= names
     for log_time, d in health:  # every node, sim-time or not, stamps its health with the system clock
         stamp = d.header.stamp.sec * 10**9 + d.header.stamp.nanosec
-        assert abs(stamp - log_time) < 5 * 10**9, [s.name for s in d.status]
+        assert abs(stamp - log_time) < 3600 * 10**9, [s.name for s in d.status]  # wall time (~1.7e18 ns), not sim time
 
 
 def test_graph_sees_a_namespaced_rig_by_its_full_names(domain, capsys):
@@ -384,8 +384,12 @@ def test_graph_sees_a_namespaced_rig_by_its_full_names(domain, capsys):
     spinner = threading.Thread(target=executor.spin, daemon=True)
     spinner.start()
     try:
-        assert main(["graph", "list"]) == 0
-        out = capsys.readouterr().out
+        deadline = time.monotonic() + 60.0  # listed again until the node shows (one listing: 3-6 s of discovery)
+        while True:
+            assert main(["graph", "list"]) == 0
+            out = capsys.readouterr().out
+            if "  /rig7/function_generator\n" in out or time.monotonic() > deadline:
+                break
         assert "  /rig7/function_generator\n" in out and "/rig7/function_generator/burst" in out
         # --wait 30: each command is a new participant; it answers as soon as discovery completes
         assert main(["graph", "echo", "/rig7/function_generator/burst", "--count", "1", "--wait", "30"]) == 0

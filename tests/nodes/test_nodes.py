@@ -3,6 +3,7 @@
 import re
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -129,19 +130,18 @@ def test_function_generator_fires_on_its_service(context):
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(generator)
     executor.add_node(listener)
-    assert client.wait_for_service(timeout_sec=5.0)
+    assert client.wait_for_service(timeout_sec=60.0)  # each wait ends as soon as its state is reached
     future = client.call_async(FireBurst.Request(delay=2e-6))
-    executor.spin_until_future_complete(future, timeout_sec=5.0)
+    executor.spin_until_future_complete(future, timeout_sec=60.0)
     response = future.result()
     assert response.accepted
-    for _ in range(50):
-        if got:
-            break
+    deadline = time.monotonic() + 60.0
+    while not got and time.monotonic() < deadline:
         executor.spin_once(timeout_sec=0.05)
     assert len(got) == 1 and got[0].frequency == 73e3 and got[0].cycles == 20
     assert got[0].header.stamp.nanosec == response.trigger_time.nanosec == 2000
     refused = client.call_async(FireBurst.Request(delay=-1.0))
-    executor.spin_until_future_complete(refused, timeout_sec=5.0)
+    executor.spin_until_future_complete(refused, timeout_sec=60.0)
     assert not refused.result().accepted and "delay" in refused.result().message
     executor.shutdown()
     generator.destroy_node()

@@ -161,7 +161,7 @@ def test_a_value_outside_the_descriptor_range_is_refused_by_rclpy_and_reported(c
     executor.add_node(tool)
     try:
         client = AsyncParameterClient(tool, "function_generator")
-        assert client.wait_for_services(timeout_sec=10.0)
+        assert client.wait_for_services(timeout_sec=60.0)
         for _ in range(20):  # the /diagnostics subscription matches
             executor.spin_once(timeout_sec=0.05)
         future = client.set_parameters([Parameter("frequency", value=-73.0e3)])
