@@ -1,10 +1,13 @@
 """granchain design (issue 25): a known answer found, an impossible target refused, a resumed study, bad target files,
-DESIGN.yaml under simulate and run. Tiny budgets and 400 us runs: seconds each."""
+DESIGN.yaml under simulate and run, the impulses' band against hand calculations. Tiny budgets and 400 us runs: seconds
+each."""
 
 from __future__ import annotations
 
+import math
 import re
 
+import numpy as np
 import pytest
 
 from granchain_ros.cli import main
@@ -35,13 +38,28 @@ robustness: {{amplitude: 0.05, precompression: 0.1}}
 """
 
 
+#: The known answer's band: its measured centre and -6 dB width, each +-BAND_SHARE (below).
+BAND_SHARE = 0.05
+
+
+def _band_text(centre: float, width: float, share: float = BAND_SHARE) -> str:
+    return (f"  band: {{centre: {{min: {centre * (1 - share)!r}, max: {centre * (1 + share)!r}}}, "
+            f"width: {{min: {width * (1 - share)!r}, max: {width * (1 + share)!r}}}}}\n")  # fmt: skip
+
+
 @pytest.fixture(scope="module")
 def known(tmp_path_factory):
-    """A measured scene (2 spheres at 0.5 um: its order and peak), then a design asking for them."""
+    """A measured scene (2 spheres at 0.5 um: its order, peak and band), then a design asking for them.
+
+    The band asked (+-5% of the measured centre and width) holds over the tip amplitudes where the peak and the
+    elastic limit leave a design (0.44-0.53 um: widths 46.5-49 kHz), and excludes the widths of 50.8-53.7 kHz of
+    the chains driven at 0.6-0.8 um, which the search also tries (their contacts are past the yield onset too)."""
     scene = load_scene("paper-6", {"chain.spheres": 2, "horn.drive.amplitude": 0.5e-6, "duration": SHORT})
     [measured] = evaluate_scenes([{**scene.raw}])
     folder = tmp_path_factory.mktemp("known")
-    path = _target(folder, KNOWN.format(order=measured["locking_order"], peak=0.8 * measured["peak_output_velocity"]))
+    text = KNOWN.format(order=measured["locking_order"], peak=0.8 * measured["peak_output_velocity"])
+    text = text.replace("target:\n", "target:\n" + _band_text(measured["band_centre"], measured["band_width"]))
+    path = _target(folder, text)
     result = design(path, budget=16, round_size=8, seed=1, study=f"sqlite:///{folder / 'study.db'}")
     out = folder / "DESIGN.yaml"
     if result.found:
@@ -63,6 +81,14 @@ def test_a_target_with_a_known_answer_is_found(known):
     assert v.metrics["peak_output_velocity"] == pytest.approx(d.peak, rel=0.05)
     assert result.margin.level == 1.0 and result.margin.meets.all()
     assert 0.3e-6 <= d.params["horn.drive.amplitude"] <= 0.8e-6
+    # The band: measured on the search's run and again on the verification's, both inside the range asked.
+    assert measured["band_centre"] == pytest.approx(43.31e3, rel=0.01)
+    assert measured["band_width"] == pytest.approx(48.01e3, rel=0.01)
+    for m in (d.metrics, v.metrics):
+        assert m["band_centre"] == pytest.approx(measured["band_centre"], rel=BAND_SHARE)
+        assert m["band_width"] == pytest.approx(measured["band_width"], rel=BAND_SHARE)
+    assert d.violations["band"] == 0.0
+    assert any(c.violations["band"] > 0 for c in result.candidates)  # the band was read: some candidates miss it
 
 
 def test_design_yaml_runs_under_simulate_and_run(known, capsys):
@@ -71,6 +97,9 @@ def test_design_yaml_runs_under_simulate_and_run(known, capsys):
     assert scene.raw["design"]["achieved"]["locking_order"] == 2
     assert scene.raw["design"]["verification"]["agrees"] is True
     assert scene.raw["design"]["seed"] == 1
+    achieved, verified = scene.raw["design"]["achieved"]["band"], scene.raw["design"]["verification"]["band"]
+    assert achieved["centre"] == result.design.metrics["band_centre"]
+    assert verified["width"] == result.verification.metrics["band_width"]
     assert scene.spheres == 2
     assert main(["simulate", str(out)]) == 0
     assert "(f/2)" in capsys.readouterr().out
@@ -89,6 +118,83 @@ def test_an_impossible_target_exits_1_naming_the_binding_constraint(tmp_path, ca
     assert not out.exists()
     closest = load_scene(str(tmp_path / "DESIGN.closest.yaml"))
     assert closest.raw["design"]["closest_candidate"] is True
+
+
+def test_a_band_no_candidate_has_exits_1_naming_band(tmp_path, capsys):
+    # Every 2-sphere chain driven at 0.3-0.5 um is an f/2 train of >= 0.13 m/s inside the elastic range, its largest
+    # impulse's spectrum peaking at 42.8-43.3 kHz: a centre of 150 kHz or more is all that binds.
+    text = KNOWN.format(order=2, peak=0.13).replace("[0.3e-6, 0.8e-6]", "[0.3e-6, 0.5e-6]")
+    path = _target(tmp_path, text.replace("target:\n", "target:\n  band: {centre: {min: 150.0e3}}\n"))
+    code = main(["design", str(path), "--budget", "8", "--round", "8", "--out", str(tmp_path / "DESIGN.yaml")])
+    err = capsys.readouterr().err
+    assert code == 1
+    line = [x for x in err.splitlines() if x.startswith("granchain: no design")][0]
+    found = re.search(r"band: all 8 f/2 trains found that meet the other constraints have a centre at "
+                      r"([\d.]+)-([\d.]+) kHz, below the 150 kHz asked", line)  # fmt: skip
+    assert found, line
+    assert 42.0 < float(found.group(1)) <= float(found.group(2)) < 44.0
+    assert not (tmp_path / "DESIGN.yaml").exists()
+
+
+def test_the_verification_disagrees_when_its_band_is_outside_the_range(known):
+    """The verification run's band (dop853, measured again) against a range it misses, and the range it meets."""
+    from granchain_ros.studies.design import parse_target
+    from granchain_ros.studies.design.search import disagreements
+
+    _, result, _ = known
+    v, d = result.verification, result.design
+    assert disagreements(result.target, v.metrics, d) == []
+    centre = v.metrics["band_centre"]
+    outside = parse_target({**result.target.raw, "target": {**result.target.raw["target"],
+                            "band": {"centre": {"max": 0.9 * centre}}}})  # fmt: skip
+    [reason] = disagreements(outside, v.metrics, d)
+    assert reason.startswith(f"band: centre {centre / 1e3:.4g} kHz, -6 dB width ")
+    assert reason.endswith(f"on the verification run; asked centre <= {0.9 * centre / 1e3:.4g} kHz")
+
+
+# -- the impulses' band (analysis/band.py) against hand calculations ---------------------------------------------------
+RATE = 100.0e6  # the output rate of the built-in scenes
+
+
+def test_the_band_of_a_gaussian_impulse_and_of_a_gaussian_burst_is_the_hand_calculation():
+    """|F| of exp(-t^2 / (2 s^2)) is a Gaussian in f of sigma_f = 1 / (2 pi s): maximum at 0 Hz, half of it at
+    sigma_f sqrt(2 ln 2); a carrier f0 under that envelope moves it to f0 (both sides: width 2 sigma_f sqrt(2 ln 2)).
+
+    Tolerance: 1% of the zero-padded bin (1.53 kHz here). The -6 dB ends are interpolated linearly on a Gaussian,
+    an error of about A'' df^2 / (8 |A'|) = 0.041 df^2 / sigma_f = 8e-4 df at the half point; the parabola through
+    the highest three bins of a Gaussian peak is symmetric about it to the same order; truncating the pulse at
+    +-10 s and sampling it at 100 MHz change the spectrum by less than 1e-20."""
+    from granchain_ros.analysis.band import pulse_band
+
+    s = 2.0e-6
+    t = np.arange(-10 * s, 10 * s, 1.0 / RATE)
+    pulse = np.exp(-(t**2) / (2 * s**2))
+    half = math.sqrt(2 * math.log(2)) / (2 * math.pi * s)  # 93.695 kHz
+    centre, width, low, high, df = pulse_band(pulse, RATE)
+    assert df == pytest.approx(RATE / 2**16) and df < 0.02 * half  # 16 x 2000 samples, padded to 2^16
+    assert (centre, low) == (0.0, 0.0)
+    assert abs(width - half) < 0.01 * df and abs(high - half) < 0.01 * df
+    f0 = 500.0e3  # 5.3 sigma_f above the envelope's half point: the image at -f0 is exp(-57) of the maximum
+    centre, width, low, high, df = pulse_band(pulse * np.cos(2 * math.pi * f0 * t), RATE)
+    assert abs(centre - f0) < 0.01 * df
+    assert abs(width - 2 * half) < 0.01 * df and abs(low - (f0 - half)) < 0.01 * df
+
+
+def test_the_band_is_taken_of_the_largest_impulse_between_the_midpoints_to_its_neighbours():
+    from granchain_ros.analysis.band import impulse_band, impulse_window
+
+    s, period = 1.0e-6, 20.0e-6  # impulses 20 s apart: each is below 1e-21 of its peak at the midpoints
+    t = np.arange(0.0, 5 * period, 1.0 / RATE)
+    heights = [0.6, 0.8, 1.0, 0.7, 0.9]
+    train = sum(h * np.exp(-((t - (n + 0.5) * period) ** 2) / (2 * s**2)) for n, h in enumerate(heights))
+    band = impulse_band(train, RATE)
+    middle = round(2.5 * period * RATE)
+    assert band.window == (middle - round(0.5 * period * RATE), middle + round(0.5 * period * RATE) + 1)
+    assert band.centre == 0.0
+    assert abs(band.width - math.sqrt(2 * math.log(2)) / (2 * math.pi * s)) < 0.01 * band.resolution
+    first = train * np.where(t < period, 2.0, 1.0)  # the first impulse the largest: its window mirrors the next side
+    assert impulse_window(first, RATE) == (0, round(period * RATE) + 1)
+    assert impulse_band(np.exp(-((t - period) ** 2) / (2 * s**2)), RATE) is None  # one impulse: no train
 
 
 def test_an_interrupted_design_resumes_without_repeating_a_candidate(tmp_path, monkeypatch):
@@ -122,6 +228,18 @@ def test_an_interrupted_design_resumes_without_repeating_a_candidate(tmp_path, m
          "target error: search.tip_amplitude = [1e-07, 2e-06]: goes past constraints.max_tip_amplitude = 1e-06 m"),
         ("target: {order: 2, period: {value: 2.7e-5}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
          "target error: target = {'order': 2, 'period': {'value': 2.7e-05}}: needs exactly one of order"),
+        ("target: {order: 2, band: {}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.band = {}: needs centre and/or width, each {min, max} [Hz]"),
+        ("target: {order: 2, band: {middle: {min: 1.0e3}}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.band.middle = {'min': 1000.0}: is not a key here; allowed: centre, width"),
+        ("target: {order: 2, band: {centre: {mid: 4.0e4}}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.band.centre.mid = 40000.0: is not a key here; allowed: min, max"),
+        ("target: {order: 2, band: {centre: {min: -1.0e3}}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.band.centre.min = -1000.0: must be a number from 0 to 1e+09 Hz"),
+        ("target: {order: 2, band: {width: {min: 5.0e4, max: 4.0e4}}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.band.width = {'max': 40000.0, 'min': 50000.0}: needs min <= max"),
+        ("target: {order: 2, band: {width: {}}}\nsearch: {tip_amplitude: [1e-7, 1e-6]}\n",
+         "target error: target.band.width = {}: needs min, max or both [Hz]"),
         ("target: {order: 2}\ntarget: {order: 3}\n", "target error: "),
         ("- just a list\n", "target error: "),
     ],
@@ -240,3 +358,11 @@ def test_violations_read_the_target():
                            "search": {"tip_amplitude": [1e-7, 1e-6]}})  # fmt: skip
     assert violations(period, {**locked, "impulse_period": 41e-6})["period"] == 0.0
     assert violations(period, {**locked, "impulse_period": 44e-6})["period"] == pytest.approx(0.05)
+    band = parse_target({"target": {"order": 3, "band": {"centre": {"min": 40e3, "max": 50e3}, "width": {"max": 60e3}}},
+                         "search": {"tip_amplitude": [1e-7, 1e-6]}})  # fmt: skip
+    inside = {**locked, "band_centre": 45e3, "band_width": 50e3}
+    assert violations(band, inside)["band"] == 0.0
+    assert violations(band, {**inside, "band_centre": 36e3})["band"] == pytest.approx(0.1)  # 4 kHz short of 40
+    assert violations(band, {**inside, "band_centre": 55e3, "band_width": 66e3})["band"] == pytest.approx(0.2)
+    assert violations(band, {**inside, "band_centre": None, "band_width": None})["band"] == 2.0  # no train
+    assert "band" not in violations(t, inside)  # asked for only when the target has a band

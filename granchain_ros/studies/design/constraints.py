@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .target import Target
+from .target import Target, band_range
 
 
 @dataclass
@@ -58,9 +58,63 @@ def violations(target: Target, m: dict) -> dict[str, float]:
     if target.peak_max is not None and target.peak_max > 0:
         short += max(0.0, (peak - target.peak_max) / target.peak_max)
     out["peak"] = short
+    if target.band:
+        out["band"] = band_miss(target, m)
     if target.elastic:
         out["elastic"] = max(0.0, max(m.get("contacts", {}).values(), default=0.0) - 1.0)
     return out
+
+
+def band_miss(target: Target, m: dict) -> float:
+    """How far the measured band is outside the target's ranges: the sum over centre and width of the shortfall
+    relative to the bound missed (1 for each part not measured: no train, no impulse to take the band of)."""
+    miss = 0.0
+    for part, (low, high) in target.band.items():
+        value = m.get(f"band_{part}")
+        if value is None or not math.isfinite(value):
+            miss += 1.0
+            continue
+        if low is not None and value < low:
+            miss += (low - value) / low
+        if high is not None and value > high:
+            miss += (value - high) / high if high > 0 else 1.0
+    return miss
+
+
+def _band_line(target: Target, alone: list[Candidate]) -> str:
+    """band: the part (centre or width) most candidates miss, the range they have and the range asked."""
+    missed = {}
+    for part, (low, high) in target.band.items():
+        values = [c.metrics.get(f"band_{part}") for c in alone]
+        missed[part] = [v for v in values if v is None or not (low or 0.0) <= v <= (math.inf if high is None else high)]
+    part = max(missed, key=lambda p: len(missed[p]))
+    low, high = target.band[part]
+    values = [v for v in missed[part] if v is not None]
+    found = f"{train_name(target)}s found that meet the other constraints"
+    if not values:
+        return f"band: none of the {len(alone)} {found} has a second impulse, so no impulse's band was measured"
+    if high is not None and min(values) > high:
+        side = "above"
+    elif low is not None and max(values) < low:
+        side = "below"
+    else:
+        side = "outside"
+    who = f"all {len(alone)}" if len(missed[part]) == len(alone) else f"{len(missed[part])} of the {len(alone)}"
+    what = "a centre" if part == "centre" else "a -6 dB width"
+    one = low if high is None else high
+    asked = band_range(low, high) if low is not None and high is not None else f"{one / 1e3:.4g} kHz"
+    return (
+        f"band: {who} {found} have {what} at {min(values) / 1e3:.4g}-{max(values) / 1e3:.4g} kHz, {side} the "
+        f"{asked} asked"
+    )
+
+
+def band_words(m: dict) -> str:
+    """The measured band in words: `centre 43.3 kHz, -6 dB width 48 kHz` (`no band` without a second impulse)."""
+    centre, width = m.get("band_centre"), m.get("band_width")
+    if centre is None or width is None:
+        return "no band (fewer than two impulses)"
+    return f"centre {centre / 1e3:.4g} kHz, -6 dB width {width / 1e3:.4g} kHz"
 
 
 def train_name(target: Target) -> str:
@@ -90,6 +144,8 @@ def binding_constraint(target: Target, candidates: list[Candidate]) -> str:
             f"peak: the {train_name(target)}s found that meet the other constraints ({len(alone['peak'])}) peak at "
             f"most {best.peak:.3g} m/s; {bound} m/s was asked"
         )
+    if alone.get("band"):
+        return _band_line(target, alone["band"])
     if alone.get(shape):
         orders: dict[Any, int] = {}
         for c in alone[shape]:

@@ -68,10 +68,15 @@ def full_contacts(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> dict:
 
 
 def measure(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray) -> dict:
-    """The numbers a target is checked on: `run_metrics`' and the contacts' excess over the yield onset."""
+    """The numbers a target is checked on: `run_metrics`', the largest impulse's band (`band_centre`, `band_width`
+    [Hz], None without a train: analysis/band.py) and the contacts' excess over the yield onset."""
+    from ...analysis.band import impulse_band
     from ...analysis.metrics import run_metrics
 
     m = run_metrics(scene, scene.output_rate, horn_v, first_v, output)
+    band = impulse_band(output, scene.output_rate)
+    m["band_centre"] = band.centre if band else None
+    m["band_width"] = band.width if band else None
     m["contacts"] = screen_contacts(scene, t, horn_v, first_v, output)
     return m
 

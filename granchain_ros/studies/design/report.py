@@ -28,6 +28,11 @@ def _contacts(c: dict[str, float]) -> str:
     return ", ".join(f"{k} {v:.2f}" for k, v in sorted(c.items())) or "-"
 
 
+def _band(m: dict) -> str:
+    centre, width = m.get("band_centre"), m.get("band_width")
+    return "-" if centre is None or width is None else f"{centre / 1e3:.4g}, {width / 1e3:.4g}"
+
+
 def _num(x: Any, fmt: str) -> str:
     return "-" if x is None else fmt.format(x)
 
@@ -59,6 +64,7 @@ def summary_lines(result: DesignResult) -> list[str]:
             ("locking order", _num(shown.metrics.get("locking_order"), "f/{}"), _num(vm.get("locking_order"), "f/{}")),
             ("impulse period [us]", us(shown.metrics.get("impulse_period")), us(vm.get("impulse_period"))),
             ("peak output [m/s]", f"{shown.peak:.4g}", _num(vm.get("peak_output_velocity"), "{:.4g}")),
+            ("band centre, -6 dB width [kHz]", _band(shown.metrics), _band(vm)),
             ("contacts / yield onset", _contacts(shown.metrics.get("contacts", {})),
              _contacts(v.contacts if v else {})),
         ]  # fmt: skip

@@ -23,9 +23,9 @@ from typing import Any, Callable
 import numpy as np
 
 from ...physics.scene import Scene, scene_from_dict, scene_source, set_dotted
-from .constraints import Candidate, binding_constraint, train_name, violations
+from .constraints import Candidate, band_words, binding_constraint, train_name, violations
 from .evaluate import evaluate_scenes, full_contacts, measure
-from .target import Target, TargetError, load_target
+from .target import Target, TargetError, band_range, load_target
 
 #: Levels of the robustness grid, as fractions of the asked box (each axis: -1 .. 1 of its fraction).
 MARGIN_LEVELS = (-1.0, -0.5, 0.0, 0.5, 1.0)
@@ -395,19 +395,31 @@ def verify_scene(target: Target, scene: Scene, searched: Candidate) -> Verificat
     m = measure(scene, r.t, r.horn_v, r.v[:, 0], r.output)
     contacts = full_contacts(scene, r.u, r.horn_u)
     m["contacts"] = contacts
+    reasons = disagreements(target, m, searched)
+    return Verification(VERIFY_METHOD, VERIFY_RTOL, m, contacts, not reasons, reasons, r.t, r.horn_v, r.output)
+
+
+def disagreements(target: Target, m: dict, searched: Candidate) -> list[str]:
+    """Why the verification run's measurements `m` (with every contact) do not stand behind the search's candidate:
+    another order or period, a band outside its range, a peak more than PEAK_AGREEMENT apart, a contact past the
+    yield onset; [] when they agree."""
     reasons = []
     v = violations(target, m)
     shape = "order" if target.order else "period"
     if v[shape] > 0:
         got = m.get("locking_order") if target.order else m.get("impulse_period")
         reasons.append(f"{shape}: {got} on the verification run")
+    if v.get("band", 0.0) > 0:
+        reasons.append(f"band: {band_words(m)} on the verification run; asked " + ", ".join(
+            f"{part} {band_range(*bounds)}" for part, bounds in target.band.items()))  # fmt: skip
     peak = float(m.get("peak_output_velocity") or 0.0)
     if abs(peak - searched.peak) > PEAK_AGREEMENT * searched.peak:
         reasons.append(f"peak: {peak:.4g} m/s against {searched.peak:.4g} m/s (more than {PEAK_AGREEMENT:.0%} apart)")
+    contacts = m.get("contacts", {})
     if target.elastic and max(contacts.values(), default=0.0) > 1.0:
         where = max(contacts, key=contacts.get)
         reasons.append(f"elastic: {contacts[where]:.3g}x the yield onset at the {where} contact")
-    return Verification(VERIFY_METHOD, VERIFY_RTOL, m, contacts, not reasons, reasons, r.t, r.horn_v, r.output)
+    return reasons
 
 
 def _choose(result: DesignResult, base: dict, folder: Path | None, finalists: int, verify: bool) -> None:
@@ -500,6 +512,7 @@ def provenance(result: DesignResult, c: Candidate | None = None) -> dict[str, An
             "locking_order": c.metrics.get("locking_order"),
             "impulse_period": c.metrics.get("impulse_period"),
             "peak_output_velocity": c.peak,
+            "band": {"centre": c.metrics.get("band_centre"), "width": c.metrics.get("band_width")},
             "yield_onset_fraction": {k: round(float(v), 4) for k, v in c.metrics.get("contacts", {}).items()},
         },
         "seed": result.seed,
@@ -520,6 +533,8 @@ def provenance(result: DesignResult, c: Candidate | None = None) -> dict[str, An
         section["verification"] = {"method": v.method, "rtol": v.rtol, "locking_order": v.metrics.get("locking_order"),
                                    "impulse_period": v.metrics.get("impulse_period"),
                                    "peak_output_velocity": v.metrics.get("peak_output_velocity"),
+                                   "band": {"centre": v.metrics.get("band_centre"),
+                                            "width": v.metrics.get("band_width")},
                                    "yield_onset_fraction": {k: round(float(x), 4) for k, x in v.contacts.items()},
                                    "agrees": v.agrees}  # fmt: skip
     return json.loads(json.dumps(section, default=float))

@@ -6,6 +6,9 @@
       order: 5                     # the lowest line at f/k and impulses every k periods; or
       # period: {value: 68.5e-6, tolerance: 0.05}   # the impulse period [s], within a fraction
       peak: {min: 0.3}             # the last sphere's peak velocity [m/s]: min, max or both
+      band:                        # optional: the largest impulse's spectrum [Hz] (analysis/band.py), min, max or both
+        centre: {min: 40.0e3, max: 50.0e3}   # the frequency of its maximum
+        width: {max: 60.0e3}                 # its -6 dB width
       sustained: false             # true: the train must repeat over the drive's last 12 periods (a long drive)
     constraints:
       elastic: true                # every contact (horn and wall included) below the onset of yield
@@ -44,7 +47,8 @@ class TargetError(InputError):
 
 
 _TOP = ("scene", "duration", "target", "constraints", "search", "robustness", "round")
-_TARGET = ("order", "period", "peak", "sustained")
+_TARGET = ("order", "period", "peak", "band", "sustained")
+_BAND = ("centre", "width")
 _CONSTRAINTS = ("elastic", "max_tip_amplitude")
 #: search key: (scene key, unit, lowest, highest, whole numbers)
 SEARCH_KEYS: dict[str, tuple[str, str, float, float, bool]] = {
@@ -100,6 +104,7 @@ class Target:
     round: int | None = None
     path: str = ""
     raw: dict = field(default_factory=dict)
+    band: dict[str, tuple[float | None, float | None]] = field(default_factory=dict)  # centre/width: (min, max) Hz
 
     def describe(self) -> str:
         parts = [
@@ -109,11 +114,44 @@ class Target:
             parts.append(f"peak >= {self.peak_min:g} m/s")
         if self.peak_max is not None:
             parts.append(f"peak <= {self.peak_max:g} m/s")
+        for part, (low, high) in self.band.items():
+            parts.append(f"band {part} {band_range(low, high)}")
         if self.sustained:
             parts.append("sustained")
         if self.elastic:
             parts.append("elastic")
         return ", ".join(parts)
+
+
+def band_range(low: float | None, high: float | None) -> str:
+    """A band target's range in kHz: `40-50 kHz`, `>= 40 kHz`, `<= 50 kHz`."""
+    if low is not None and high is not None:
+        return f"{low / 1e3:.4g}-{high / 1e3:.4g} kHz"
+    return f">= {low / 1e3:.4g} kHz" if low is not None else f"<= {high / 1e3:.4g} kHz"
+
+
+def _band(t: dict) -> dict[str, tuple[float | None, float | None]]:
+    """target.band: {centre: {min, max}, width: {min, max}} [Hz], at least one part, each with min, max or both."""
+    if "band" not in t:
+        return {}
+    value = t["band"]
+    band = _mapping(value, "target.band", _BAND)
+    if not band:
+        raise TargetError("target.band", value, "needs centre and/or width, each {min, max} [Hz]")
+    out = {}
+    for part in _BAND:
+        if part not in band:
+            continue
+        key = f"target.band.{part}"
+        r = _mapping(band[part], key, ("min", "max"))
+        if not r:
+            raise TargetError(key, band[part], "needs min, max or both [Hz]")
+        low = _number(r["min"], f"{key}.min", "Hz", 0.0, 1e9) if "min" in r else None
+        high = _number(r["max"], f"{key}.max", "Hz", 0.0, 1e9) if "max" in r else None
+        if low is not None and high is not None and low > high:
+            raise TargetError(key, band[part], "needs min <= max")
+        out[part] = (low, high)
+    return out
 
 
 def _mapping(value: Any, key: str, allowed: tuple[str, ...]) -> dict:
@@ -202,6 +240,7 @@ def parse_target(data: Any, path: str = "", scene: str | None = None) -> Target:
     peak_max = _number(peak["max"], "target.peak.max", "m/s", 0.0, 1000.0) if "max" in peak else None
     if peak_min is not None and peak_max is not None and peak_min > peak_max:
         raise TargetError("target.peak", peak, "needs min <= max")
+    band = _band(t)
     sustained = t.get("sustained", False)
     if not isinstance(sustained, bool):
         raise TargetError("target.sustained", sustained, "must be true or false")
@@ -237,7 +276,7 @@ def parse_target(data: Any, path: str = "", scene: str | None = None) -> Target:
     if "round" in data:
         rounds = _number(data["round"], "round", "(candidates per round)", 1, 100000, whole=True)
     return Target(base, order, period, tolerance, peak_min, peak_max, sustained, elastic, max_tip, axes, ra, rp,
-                  duration, rounds, path, dict(data))  # fmt: skip
+                  duration, rounds, path, dict(data), band)  # fmt: skip
 
 
 def load_target(path: str | Path, scene: str | None = None) -> Target:
