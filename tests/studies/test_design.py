@@ -120,6 +120,23 @@ def test_an_impossible_target_exits_1_naming_the_binding_constraint(tmp_path, ca
     assert closest.raw["design"]["closest_candidate"] is True
 
 
+def test_a_band_that_binds_caps_the_design(tmp_path):
+    """Without the elastic limit, the -6 dB width is what stops the peak: it grows with the drive (46-54 kHz over
+    0.3-0.8 um for 2 spheres), so a width of at most 50 kHz leaves out the strongest f/2 trains, and the design is
+    the strongest train inside it, on the search's run and on the verification's."""
+    text = KNOWN.format(order=2, peak=0.13).replace("elastic: true", "elastic: false")
+    text = text.replace("robustness: {amplitude: 0.05, precompression: 0.1}\n", "")  # the margin is not the point
+    path = _target(tmp_path, text.replace("target:\n", "target:\n  band: {width: {max: 50.0e3}}\n"))
+    result = design(path, budget=16, round_size=8, seed=1, study=f"sqlite:///{tmp_path / 's.db'}")
+    assert result.found, result.binding
+    d, v = result.design, result.verification
+    assert d.metrics["band_width"] <= 50.0e3 and v.metrics["band_width"] <= 50.0e3 and v.agrees
+    assert d.peak == max(c.peak for c in result.candidates if c.meets)
+    stronger = [c for c in result.candidates if c.peak > d.peak]
+    assert stronger and all(c.violations == {"order": 0.0, "peak": 0.0, "band": c.violations["band"]}
+                            and c.metrics["band_width"] > 50.0e3 for c in stronger)  # fmt: skip
+
+
 def test_a_band_no_candidate_has_exits_1_naming_band(tmp_path, capsys):
     # Every 2-sphere chain driven at 0.3-0.5 um is an f/2 train of >= 0.13 m/s inside the elastic range, its largest
     # impulse's spectrum peaking at 42.8-43.3 kHz: a centre of 150 kHz or more is all that binds.
