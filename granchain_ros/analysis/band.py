@@ -28,6 +28,14 @@ What is measured, step by step:
   its maximum (20 log10(1/2) = -6.02 dB), each end interpolated linearly between the bins on either side of the
   crossing; 0 Hz is the lowest end when the DC bin is within half of the maximum (a one-signed impulse).
 
+What the window does to the band: a rectangle of length T alone has a spectrum |sinc(f T)| that falls to half at
+f = 0.603 / T, a -6 dB width of 1.21 / T for a carrier under a flat envelope (0.60 / T for one-signed). The
+chain's impulses fill their window (its velocity never rests between impulses), so for a regular train (T the
+impulse period) that width is a floor of the same order as what is measured: 44 kHz for the 2-sphere f/2 train's
+27.3 us, against the 46-54 kHz measured over 0.3-0.8 um; 30 kHz for the 6-sphere chain's 39.7 us window, against
+64 kHz. The band of a train's impulse reads its period as much as its shape, and a width well below 1.2 / T is
+out of reach of a band-pass impulse.
+
 For a Gaussian impulse exp(-t^2 / (2 s^2)) the amplitude spectrum is a Gaussian in f of sigma_f = 1 / (2 pi s),
 whose maximum is at 0 Hz and which falls to half at f = sigma_f sqrt(2 ln 2): centre 0, width
 sqrt(2 ln 2) / (2 pi s). A Gaussian-windowed carrier f0 (f0 >> sigma_f) has centre f0 and width

@@ -64,27 +64,40 @@ def design_figures(result: Any, folder: str | Path) -> list[Path]:  # noqa: ANN4
         plt.close(fig)
     v = result.verification
     if v is not None and v.t is not None:
-        f = result.scene.drive.frequency
-        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
-        ax1.plot(v.t * 1e6, v.horn_v, lw=0.6, c="0.6", label="horn tip")
-        ax1.plot(v.t * 1e6, v.output, lw=0.8, c="C0", label="last sphere")
-        if t.peak_min is not None:
-            ax1.axhline(t.peak_min, color="C3", ls="--", lw=0.8, label="target peak")
-        ax1.set(xlabel="time [us]", ylabel="velocity [m/s]", title=f"design, verified with {v.method}")
-        ax1.legend(fontsize=8)
-        spectrum = np.abs(np.fft.rfft(v.output)) * 2 / len(v.output)
-        freqs = np.fft.rfftfreq(len(v.output), float(v.t[1] - v.t[0]))
-        keep = freqs <= 3 * f
-        ax2.plot(freqs[keep] / 1e3, spectrum[keep], c="C0")
-        if t.order:
-            ax2.axvline(f / t.order / 1e3, color="C3", ls="--", lw=0.8, label=f"f/{t.order}")
-        else:
-            ax2.axvline(1e-3 / t.period, color="C3", ls="--", lw=0.8, label="1 / target period")
-        ax2.axvline(f / 1e3, color="0.5", ls=":", lw=0.8, label="f")
-        ax2.set(xlabel="frequency [kHz]", ylabel="amplitude [m/s]", title="output spectrum")
-        ax2.legend(fontsize=8)
-        fig.tight_layout()
-        paths.append(folder / "waveform_spectrum.png")
-        fig.savefig(paths[-1], dpi=120)
-        plt.close(fig)
+        paths.append(_waveform_spectrum(result, folder, plt))
     return paths
+
+
+def _waveform_spectrum(result: Any, folder: Path, plt: Any) -> Path:  # noqa: ANN401 - a DesignResult, pyplot
+    """The verification run's tip and output velocities, and the output's spectrum with the target marked."""
+    t, v = result.target, result.verification
+    f = result.scene.drive.frequency
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    ax1.plot(v.t * 1e6, v.horn_v, lw=0.6, c="0.6", label="horn tip")
+    ax1.plot(v.t * 1e6, v.output, lw=0.8, c="C0", label="last sphere")
+    if t.peak_min is not None:
+        ax1.axhline(t.peak_min, color="C3", ls="--", lw=0.8, label="target peak")
+    ax1.set(xlabel="time [us]", ylabel="velocity [m/s]", title=f"design, verified with {v.method}")
+    ax1.legend(fontsize=8)
+    spectrum = np.abs(np.fft.rfft(v.output)) * 2 / len(v.output)
+    freqs = np.fft.rfftfreq(len(v.output), float(v.t[1] - v.t[0]))
+    keep = freqs <= 3 * f
+    ax2.plot(freqs[keep] / 1e3, spectrum[keep], c="C0")
+    if t.order:
+        ax2.axvline(f / t.order / 1e3, color="C3", ls="--", lw=0.8, label=f"f/{t.order}")
+    else:
+        ax2.axvline(1e-3 / t.period, color="C3", ls="--", lw=0.8, label="1 / target period")
+    ax2.axvline(f / 1e3, color="0.5", ls=":", lw=0.8, label="f")
+    if "centre" in t.band:  # the centre asked, and where the largest impulse's own spectrum peaks
+        low, high = t.band["centre"]
+        ax2.axvspan((low or 0.0) / 1e3, (high if high is not None else 3 * f) / 1e3, color="C2", alpha=0.12,
+                    label="target band centre")  # fmt: skip
+        if v.metrics.get("band_centre") is not None:
+            ax2.axvline(v.metrics["band_centre"] / 1e3, color="C2", lw=0.8, label="largest impulse's centre")
+    ax2.set(xlabel="frequency [kHz]", ylabel="amplitude [m/s]", title="output spectrum")
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    path = folder / "waveform_spectrum.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
