@@ -6,9 +6,9 @@
       order: 5                     # the lowest line at f/k and impulses every k periods; or
       # period: {value: 68.5e-6, tolerance: 0.05}   # the impulse period [s], within a fraction
       peak: {min: 0.3}             # the last sphere's peak velocity [m/s]: min, max or both
-      band:                        # optional: the largest impulse's spectrum [Hz] (analysis/band.py), min, max or both
-        centre: {min: 40.0e3, max: 50.0e3}   # the frequency of its maximum
-        width: {max: 60.0e3}                 # its -6 dB width
+      band:                        # optional: the largest impulse's spectrum [Hz] (analysis/band.py): centre
+        centre: {min: 40.0e3, max: 46.0e3}   # and/or width, each min, max or both; centre: where it peaks
+        width: {max: 49.0e3}                 # its -6 dB width (from the lowest to the highest half-amplitude point)
       sustained: false             # true: the train must repeat over the drive's last 12 periods (a long drive)
     constraints:
       elastic: true                # every contact (horn and wall included) below the onset of yield
