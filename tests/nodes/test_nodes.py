@@ -1,6 +1,5 @@
 """The node graph with in-process rclpy: nothing lost, nothing invented; parameters refused with reasons."""
 
-import re
 import subprocess
 import sys
 import time
@@ -11,7 +10,7 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
-from runs import start_run
+from runs import start_run, wait_for_progress
 
 from granchain_ros.analysis.spectrum import amplitude_spectrum, impulse_period, spectral_lines
 from granchain_ros.nodes.chain import ChainNode
@@ -192,12 +191,9 @@ def test_interrupted_run_stops_cleanly_and_keeps_what_arrived(tmp_path):
 
     out = tmp_path / "partial.npz"
     proc = start_run("paper-3", "--duration", "0.2", "--out", str(out))
-    # Wait for a state, not a time: samples have arrived once a line of the progress bar (a line per quarter when
-    # stderr is not a terminal) shows more than 0%. Its first line can show 0%, before any sample, on a loaded machine.
-    line = ""
-    while not re.search(r"\] +[1-9][0-9.]*%", line):
-        line = proc.stderr.readline()
-        assert line or proc.poll() is None, "the run ended before its progress bar moved"
+    # Wait for a state, not a time: samples have arrived once a line of the progress bar shows more than 0%. Its
+    # first line can show 0%, before any sample, on a loaded machine.
+    wait_for_progress(proc, 1.0)
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=60)
     assert proc.returncode == 130, stderr
