@@ -184,11 +184,9 @@ def tip_at(t: float, c: np.ndarray) -> tuple[float, float]:
 
 
 def tip_at_time(schedule: np.ndarray, t: float) -> tuple[float, float]:
-    """Tip (displacement [m], velocity [m/s]) of a schedule at one time t [s], by `drive_steps` (one step of
-    length t): the numbers `drive_at` gives, from the closed form the Verlet kernels compile anyway, so a Verlet
-    run compiles no other (`drive_at` with its branches costs 1.7 s of a first call)."""
+    """Tip (displacement [m], velocity [m/s]) of a schedule at one time t [s]: the numbers `drive_at` gives."""
     x, v = np.empty(1), np.empty(1)
-    drive_steps(np.ascontiguousarray(schedule, dtype=float), float(t), 1, 1, x, v)
+    drive_times(np.ascontiguousarray(schedule, dtype=float), np.array([float(t)]), x, v)
     return float(x[0]), float(v[0])
 
 
@@ -239,7 +237,7 @@ _P4, _P5 = -1.65339022054652515390e-06, 4.13813679705723846039e-08
 _EXP_FLOOR = -708.0
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _sincos(x):  # noqa: ANN001, ANN202
     """(sin x, cos x): Cody-Waite reduction by pi/2 in three parts, fdlibm's kernels on [-pi/4, pi/4]."""
     fn = math.floor(x * _INV_PIO2 + 0.5)
@@ -268,7 +266,7 @@ def _sincos(x):  # noqa: ANN001, ANN202
     return s, c
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _exp(x):  # noqa: ANN001, ANN202
     """e^x for x <= 0 (fdlibm's reduction by ln 2 and its rational approximation); 0 below _EXP_FLOOR."""
     xc = max(x, _EXP_FLOOR)
@@ -311,91 +309,47 @@ def _resonant_burst(tau, w, decay, wd, hr, hi):  # noqa: ANN001, ANN202
     return (hr * s + hi * co) + x, w * (hr * co - hi * s) + v
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
-def _response(tau, c, o):  # noqa: ANN001, ANN202
-    """One burst at tau >= 0 after its start; its coefficients are c[o:o+10] (`tip_coefficients`)."""
-    w, tb = c[o + 2], c[o + 3]
-    if c[o] == 0.0:
-        if tau < tb:
-            return _sine_burst(tau, c[o + 1], w)
-        return 0.0, 0.0
-    if tau < tb:
-        return _resonant_burst(tau, w, c[o + 4], c[o + 5], c[o + 6], c[o + 7])
-    return _free(tau - tb, c[o + 8], c[o + 9], c[o + 4], c[o + 5])
+# One loop per phase of a burst (the bare burst; the resonator's burst and its ring-down), over every time
+# handed in, each adding its phase's response where tau = t - start lies in that phase and nothing elsewhere
+# (a select, not a branch: the loop vectorises). These three are the only copies of the closed form: every
+# entry point (`drive_times`, `drive_steps`, `drive_at`) goes through them, so each method compiles them once.
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def drive_at(t, schedule):  # noqa: ANN001, ANN201
-    """Tip (displacement [m], velocity [m/s]) at time t [s] of a schedule of bursts (`Horn.schedule`)."""
-    x, v = 0.0, 0.0
-    for b in range(schedule.shape[0]):
-        tau = t - schedule[b, START]
-        if tau >= 0.0 and tau < schedule[b, LIFE]:
-            dx, dv = _response(tau, schedule[b], 2)
-            x += dx
-            v += dv
-    return x, v
-
-
-#: Times `schedule_motion` hands to `drive_times` at a time: a chunk nearly always lies in one phase of a burst,
-#: whose branch-free loop then vectorises (one `drive_at` per time took 50 ns: the horn node's stream, 1 GHz).
-MOTION_CHUNK = 512
+def _add_sine_burst(times, start, tb, amplitude, w, x, v):  # noqa: ANN001, ANN202
+    for i in range(times.shape[0]):
+        tau = times[i] - start
+        on = (tau >= 0.0) & (tau < tb)
+        dx, dv = _sine_burst(tau, amplitude, w)
+        x[i] += dx if on else 0.0
+        v[i] += dv if on else 0.0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _motion(schedule, t, x, v):  # noqa: ANN001, ANN202
-    for lo in range(0, t.shape[0], MOTION_CHUNK):
-        hi = min(lo + MOTION_CHUNK, t.shape[0])
-        drive_times(schedule, t[lo:hi], x[lo:hi], v[lo:hi])
-
-
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _first_at_or_after(first, dt, start, level, lo, hi):  # noqa: ANN001, ANN202
-    """The first j in [lo, hi) with (first + j) dt - start >= level (the times rise with j), else hi."""
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if np.float64(first + mid) * dt - start >= level:
-            hi = mid
-        else:
-            lo = mid + 1
-    return lo
+def _add_resonant_burst(times, start, tb, w, decay, wd, h_re, h_im, x, v):  # noqa: ANN001, ANN202
+    for i in range(times.shape[0]):
+        tau = times[i] - start
+        on = (tau >= 0.0) & (tau < tb)
+        dx, dv = _resonant_burst(tau, w, decay, wd, h_re, h_im)
+        x[i] += dx if on else 0.0
+        v[i] += dv if on else 0.0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def drive_steps(schedule, dt, first, count, x, v):  # noqa: ANN001, ANN201
-    """x[j], v[j] = `drive_at`((first + j) dt) for j < count: the tip at integration steps first .. first+count-1.
-
-    The same numbers as `drive_at`, burst by burst in the same order, but each phase of a
-    burst (the burst, the ring-down) is one branch-free loop that numba vectorises.
-    """
-    for j in range(count):
-        x[j] = 0.0
-        v[j] = 0.0
-    for b in range(schedule.shape[0]):
-        start, life = schedule[b, START], schedule[b, LIFE]
-        kind, amplitude, w, tb = schedule[b, 2], schedule[b, 3], schedule[b, 4], schedule[b, 5]
-        decay, wd, hr, hi, x_end, v_end = (schedule[b, 6], schedule[b, 7], schedule[b, 8], schedule[b, 9],
-                                           schedule[b, 10], schedule[b, 11])  # fmt: skip
-        on = _first_at_or_after(first, dt, start, 0.0, 0, count)
-        end = _first_at_or_after(first, dt, start, life, on, count)
-        if on == end:
-            continue
-        mid = _first_at_or_after(first, dt, start, tb, on, end)
-        if kind == 0.0:
-            _add_sine_burst(first, dt, start, on, mid, amplitude, w, x, v)
-        else:
-            _add_resonant_burst(first, dt, start, on, mid, w, decay, wd, hr, hi, x, v)
-            _add_ringdown(first, dt, start, mid, end, tb, x_end, v_end, decay, wd, x, v)
+def _add_ringdown(times, start, tb, life, x_end, v_end, decay, wd, x, v):  # noqa: ANN001, ANN202
+    for i in range(times.shape[0]):
+        tau = times[i] - start
+        on = (tau >= tb) & (tau < life)
+        dx, dv = _free(tau - tb, x_end, v_end, decay, wd)
+        x[i] += dx if on else 0.0
+        v[i] += dv if on else 0.0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def drive_times(schedule, times, x, v):  # noqa: ANN001, ANN201
-    """x[s], v[s] = `drive_at`(times[s]) for every s: the same numbers, burst by burst in the same order.
-
-    A burst whose phase (the burst, or the ring-down) holds all the times is one branch-free loop
-    that numba vectorises (the stage times of an integration step nearly always are); otherwise
-    each time takes `drive_at`'s branches. The times need not be sorted.
-    """
+    """x[s], v[s] = the tip (displacement [m], velocity [m/s]) of a schedule of bursts (`Horn.schedule`) at times[s]
+    [s], burst by burst in schedule order. The times need not be sorted; a phase of a burst that holds none of
+    them is skipped (the stage times of an integration step, a chunk of steps, nearly always lie in one phase)."""
     count = times.shape[0]
     t_min, t_max = np.inf, -np.inf
     for s in range(count):
@@ -404,66 +358,46 @@ def drive_times(schedule, times, x, v):  # noqa: ANN001, ANN201
         t_min = min(t_min, times[s])
         t_max = max(t_max, times[s])
     for b in range(schedule.shape[0]):
-        start, life, tb = schedule[b, START], schedule[b, LIFE], schedule[b, 5]
+        start, life, kind, amplitude, w, tb = (schedule[b, START], schedule[b, LIFE], schedule[b, 2], schedule[b, 3],
+                                               schedule[b, 4], schedule[b, 5])  # fmt: skip
         first, last = t_min - start, t_max - start  # (rounding is monotonic: every tau lies in [first, last])
         if last < 0.0 or first >= life:
             continue
-        if schedule[b, 2] != 0.0 and first >= 0.0 and last < tb:
-            _add_resonant_burst_at(times, start, schedule[b, 4], schedule[b, 6], schedule[b, 7], schedule[b, 8],
-                                   schedule[b, 9], x, v)  # fmt: skip
-        elif schedule[b, 2] != 0.0 and first >= tb and last < life:
-            _add_ringdown_at(times, start, tb, schedule[b, 10], schedule[b, 11], schedule[b, 6], schedule[b, 7], x, v)
-        else:
-            for s in range(count):
-                tau = times[s] - start
-                if tau >= 0.0 and tau < life:
-                    dx, dv = _response(tau, schedule[b], 2)
-                    x[s] += dx
-                    v[s] += dv
+        if kind == 0.0:
+            _add_sine_burst(times, start, tb, amplitude, w, x, v)
+            continue
+        decay, wd = schedule[b, 6], schedule[b, 7]
+        if first < tb and last >= 0.0:
+            _add_resonant_burst(times, start, tb, w, decay, wd, schedule[b, 8], schedule[b, 9], x, v)
+        if last >= tb:
+            _add_ringdown(times, start, tb, life, schedule[b, 10], schedule[b, 11], decay, wd, x, v)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def drive_steps(schedule, dt, first, count, x, v):  # noqa: ANN001, ANN201
+    """x[j], v[j] = `drive_times` at t = (first + j) dt for j < count: the tip at integration steps
+    first .. first+count-1 (the Verlet and batch kernels fill their tip buffers with it)."""
+    times = np.empty(count)
+    for j in range(count):
+        times[j] = np.float64(first + j) * dt
+    drive_times(schedule, times, x, v)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _add_resonant_burst_at(times, start, w, decay, wd, h_re, h_im, x, v):  # noqa: ANN001, ANN202
-    for i in range(times.shape[0]):
-        dx, dv = _resonant_burst(times[i] - start, w, decay, wd, h_re, h_im)
-        x[i] += dx
-        v[i] += dv
+def drive_at(t, schedule):  # noqa: ANN001, ANN201
+    """Tip (displacement [m], velocity [m/s]) at one time t [s] of a schedule of bursts: `drive_times` at one time."""
+    times, x, v = np.empty(1), np.empty(1), np.empty(1)
+    times[0] = t
+    drive_times(schedule, times, x, v)
+    return x[0], v[0]
+
+
+#: Times `schedule_motion` hands to `drive_times` at a time (the horn node's stream, the output grid).
+MOTION_CHUNK = 512
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _add_ringdown_at(times, start, tb, x_end, v_end, decay, wd, x, v):  # noqa: ANN001, ANN202
-    for i in range(times.shape[0]):
-        dx, dv = _free((times[i] - start) - tb, x_end, v_end, decay, wd)
-        x[i] += dx
-        v[i] += dv
-
-
-# One loop per phase of a burst, over views that start at index 0: numba then knows the indices are
-# not negative (no wrap-around test) and LLVM vectorises the loop.
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _add_sine_burst(first, dt, start, lo, hi, amplitude, w, x, v):  # noqa: ANN001, ANN202
-    xs, vs, step0 = x[lo:hi], v[lo:hi], first + lo
-    for i in range(hi - lo):
-        dx, dv = _sine_burst(np.float64(step0 + i) * dt - start, amplitude, w)
-        xs[i] += dx
-        vs[i] += dv
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _add_resonant_burst(first, dt, start, lo, hi, w, decay, wd, h_re, h_im, x, v):  # noqa: ANN001, ANN202
-    xs, vs, step0 = x[lo:hi], v[lo:hi], first + lo
-    for i in range(hi - lo):
-        dx, dv = _resonant_burst(np.float64(step0 + i) * dt - start, w, decay, wd, h_re, h_im)
-        xs[i] += dx
-        vs[i] += dv
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _add_ringdown(first, dt, start, lo, hi, tb, x_end, v_end, decay, wd, x, v):  # noqa: ANN001, ANN202
-    xs, vs, step0 = x[lo:hi], v[lo:hi], first + lo
-    for i in range(hi - lo):
-        dx, dv = _free((np.float64(step0 + i) * dt - start) - tb, x_end, v_end, decay, wd)
-        xs[i] += dx
-        vs[i] += dv
+def _motion(schedule, t, x, v):  # noqa: ANN001, ANN202
+    for lo in range(0, t.shape[0], MOTION_CHUNK):
+        hi = min(lo + MOTION_CHUNK, t.shape[0])
+        drive_times(schedule, t[lo:hi], x[lo:hi], v[lo:hi])

@@ -35,7 +35,8 @@ from collections.abc import Callable
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import overload
 
 from .contact import (
     MAX_OVERLAP,
@@ -94,6 +95,23 @@ def plastic_force(d, stiffness, plastic, j, record):  # noqa: ANN001, ANN201
     return plastic[UNLOADING_STIFFNESS, j] * e * math.sqrt(e)
 
 
+def plastic_law(effects: int, d: float, stiffness: float, plastic: np.ndarray, j: int, record: bool) -> float:
+    """`plastic_force` when the effect set `effects` has plasticity: for the compiled functions only (below)."""
+    raise TypeError("plastic_law is called from compiled code only; from Python call plastic_force")
+
+
+@overload(plastic_law, prefer_literal=True)
+def _plastic_law(effects, d, stiffness, plastic, j, record):  # noqa: ANN001, ANN202
+    """Chosen when a compiled caller is typed: for an effect set without plasticity (a literal code, as every
+    method's kernel passes it) a function that is never called and compiles to nothing, so `plastic_force` is
+    not compiled for it. (`if effects & PLASTICITY:` is not pruned before typing: numba prunes branches on
+    constants, not on expressions of a literal argument, and typing the dead branch compiled `plastic_force`,
+    0.4 s of a first call.) A code that is not a literal (a call from Python) gets `plastic_force`."""
+    if isinstance(effects, types.IntegerLiteral) and not effects.literal_value & PLASTICITY:
+        return lambda effects, d, stiffness, plastic, j, record: 0.0
+    return lambda effects, d, stiffness, plastic, j, record: plastic_force(d, stiffness, plastic, j, record)
+
+
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def contact_force(effects, approach, closing_speed, stiffness, static_overlap, damping_coefficient, plastic, j,  # noqa: ANN001, ANN201
                   record):  # noqa: ANN001  # fmt: skip
@@ -110,7 +128,7 @@ def contact_force(effects, approach, closing_speed, stiffness, static_overlap, d
     if effects & PRECOMPRESSION:
         d += static_overlap
     if effects & PLASTICITY:
-        f = plastic_force(d, stiffness, plastic, j, record)
+        f = plastic_law(effects, d, stiffness, plastic, j, record)
         closed = d > plastic[RESIDUAL_OVERLAP, j]
     else:
         dp = max(d, 0.0)
@@ -203,7 +221,22 @@ def record_plastic_history(effects, horn_u, y, chain):  # noqa: ANN001, ANN201
         d = left - right
         if effects & PRECOMPRESSION:
             d += d0[j]
-        plastic_force(d, k[j], plastic, j, True)  # the one place the history moves; its force is not needed here
+        plastic_law(effects, d, k[j], plastic, j, True)  # the one place the history moves; its force is not needed here
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def sampled_forces(effects, u, v, horn_u, horn_v, chain, force):  # noqa: ANN001, ANN201
+    """The contact forces F [N] into force (T x N+1) for output samples u, v (T x N) and the tip (T), in time order,
+    the plastic history of `chain` moving sample by sample: `sampled_contact_terms`' forces without its energies
+    (the general methods' output grid; called from Python, compiled once for every effect set)."""
+    k, d0, lam, plastic = chain.stiffness, chain.static_overlap, chain.damping, chain.plastic
+    n = u.shape[1]
+    for s in range(u.shape[0]):
+        for j in range(n + 1):
+            left_u, left_v = (horn_u[s], horn_v[s]) if j == 0 else (u[s, j - 1], v[s, j - 1])
+            right_u, right_v = (0.0, 0.0) if j == n else (u[s, j], v[s, j])
+            force[s, j] = contact_force(effects, left_u - right_u, left_v - right_v, k[j], d0[j], lam, plastic, j,
+                                        True)  # fmt: skip
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

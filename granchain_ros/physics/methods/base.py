@@ -16,7 +16,7 @@ from numba import njit
 from ...base.errors import SimulationError
 from ..contact import chain_constants
 from ..drive import drive_steps
-from ..model import EffectSet, sampled_contact_terms
+from ..model import EffectSet, sampled_forces
 from ..scene import Scene
 from ..solver import Solver, TimeGrid
 
@@ -183,15 +183,13 @@ def _first_non_finite_row(y):  # noqa: ANN001, ANN202
 def _grid_outputs(effects, y, first, h_out, schedule, chain, force, horn_u, horn_v):  # noqa: ANN001, ANN202
     """For states y (T x 2N) at output samples first.. (t_k = k h_out): the tip and the contact forces.
 
-    The contact forces are `model.sampled_contact_terms`' (the one contact law), with the plastic
+    The contact forces are `model.sampled_forces`' (the one contact law), with the plastic
     history of `chain` moved from sample to sample (a plastic run's forces need fine output to resolve
     the peaks; the integration itself moves its own history at every accepted step).
     """
     n = force.shape[1] - 1
     drive_steps(schedule, h_out, first, y.shape[0], horn_u, horn_v)  # = drive_at(k h_out), vectorised
-    count = y.shape[0]
-    sampled_contact_terms(effects.code, y[:, :n], y[:, n:], horn_u, horn_v, chain, force, np.empty((count, n + 1)),
-                          np.empty(count), np.empty(count))  # fmt: skip
+    sampled_forces(effects.code, y[:, :n], y[:, n:], horn_u, horn_v, chain, force)
 
 
 def tolerances(scene: Scene, rtol: float) -> np.ndarray:

@@ -106,20 +106,10 @@ def _dense(theta, y0, dense, levels, i):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _overlap(precompression, j, horn_u, y, d0, n, theta, y0, dense, levels, use_dense):  # noqa: ANN001, ANN202
-    """Overlap of contact j at state y (or at theta on the step's dense output), the tip at horn_u [m]."""
-    if j == 0:
-        left = horn_u
-    elif use_dense:
-        left = _dense(theta, y0, dense, levels, j - 1)
-    else:
-        left = y[j - 1]
-    if j == n:
-        right = 0.0
-    elif use_dense:
-        right = _dense(theta, y0, dense, levels, j)
-    else:
-        right = y[j]
+def _overlap(precompression, j, horn_u, y, d0, n):  # noqa: ANN001, ANN202
+    """Overlap of contact j at state y, the tip at horn_u [m]."""
+    left = horn_u if j == 0 else y[j - 1]
+    right = 0.0 if j == n else y[j]
     d = left - right
     if precompression:
         d += d0[j]
@@ -127,31 +117,38 @@ def _overlap(precompression, j, horn_u, y, d0, n, theta, y0, dense, levels, use_
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _closing_speed(j, horn_v, y, n, theta, y0, dense, levels, use_dense):  # noqa: ANN001, ANN202
-    """v_{j-1} - v_j [m/s] of contact j at state y (or at theta on the step's dense output), the tip at horn_v."""
-    if j == 0:
-        left = horn_v
-    elif use_dense:
-        left = _dense(theta, y0, dense, levels, n + j - 1)
-    else:
-        left = y[n + j - 1]
-    if j == n:
-        right = 0.0
-    elif use_dense:
-        right = _dense(theta, y0, dense, levels, n + j)
-    else:
-        right = y[n + j]
+def _overlap_on_dense(precompression, j, horn_u, theta, y0, dense, levels, d0, n):  # noqa: ANN001, ANN202
+    """Overlap of contact j at theta on the step's dense output, the tip at horn_u [m] (`_overlap`'s numbers there)."""
+    left = horn_u if j == 0 else _dense(theta, y0, dense, levels, j - 1)
+    right = 0.0 if j == n else _dense(theta, y0, dense, levels, j)
+    d = left - right
+    if precompression:
+        d += d0[j]
+    return d
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _closing_speed(j, horn_v, y, n):  # noqa: ANN001, ANN202
+    """v_{j-1} - v_j [m/s] of contact j at state y, the tip at horn_v."""
+    left = horn_v if j == 0 else y[n + j - 1]
+    right = 0.0 if j == n else y[n + j]
+    return left - right
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _closing_speed_on_dense(j, horn_v, theta, y0, dense, levels, n):  # noqa: ANN001, ANN202
+    """v_{j-1} - v_j [m/s] of contact j at theta on the step's dense output, the tip at horn_v."""
+    left = horn_v if j == 0 else _dense(theta, y0, dense, levels, n + j - 1)
+    right = 0.0 if j == n else _dense(theta, y0, dense, levels, n + j)
     return left - right
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _plastic_turn_possible(tips, last, y, y_new, dense, chain, n):  # noqa: ANN001, ANN202
+def _plastic_turn_possible(tips, last, y, y_new, chain, n):  # noqa: ANN001, ANN202
     """Whether a contact that may be loading past yield turns to unloading (closing speed + to -) in the step."""
     for j in range(n + 1):
         if (
-            _closing_speed(j, tips[1, 0], y, n, 0.0, y, dense, 0, False)
-            > 0.0
-            >= _closing_speed(j, tips[1, last], y_new, n, 1.0, y, dense, 0, False)
+            _closing_speed(j, tips[1, 0], y, n) > 0.0 >= _closing_speed(j, tips[1, last], y_new, n)
             and chain.plastic[YIELD_OVERLAP, j] < np.inf
         ):
             return True
@@ -165,19 +162,19 @@ def _plastic_turn(precompression, t, h, y, y_new, dense, levels, tips, last, sch
     plastic, d0 = chain.plastic, chain.static_overlap
     theta_event = 2.0
     for j in range(n + 1):
-        if not (_closing_speed(j, tips[1, 0], y, n, 0.0, y, dense, levels, False) > 0.0
-                >= _closing_speed(j, tips[1, last], y_new, n, 1.0, y, dense, levels, False)):  # fmt: skip
+        if not (_closing_speed(j, tips[1, 0], y, n) > 0.0
+                >= _closing_speed(j, tips[1, last], y_new, n)):  # fmt: skip
             continue
         lo, hi = 0.0, 1.0
         for _ in range(BISECTIONS):
             mid = 0.5 * (lo + hi)
             tip_v = drive_at(t + mid * h, schedule)[1] if j == 0 else 0.0
-            if _closing_speed(j, tip_v, y, n, mid, y, dense, levels, True) > 0.0:
+            if _closing_speed_on_dense(j, tip_v, mid, y, dense, levels, n) > 0.0:
                 lo = mid
             else:
                 hi = mid
         tip_u = drive_at(t + hi * h, schedule)[0] if j == 0 else 0.0
-        peak = _overlap(precompression, j, tip_u, y, d0, n, hi, y, dense, levels, True)
+        peak = _overlap_on_dense(precompression, j, tip_u, hi, y, dense, levels, d0, n)
         if peak > plastic[YIELD_OVERLAP, j] and peak > plastic[MAX_OVERLAP, j] and hi < theta_event:
             theta_event = hi
     return theta_event
@@ -247,6 +244,106 @@ def _dop853_dense(effects, t, h, y, y_new, stages,  # noqa: ANN001, ANN202
             dense[3 + q, i] = h * acc
 
 
+# The parts of a step that do not depend on the effect set: ordinary compiled functions, called once per
+# step (or per contact change), compiled once for every effect set (the kernel below is one per set).
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _dopri5_error(stages, y, y_new, atol, rtol, h, last):  # noqa: ANN001, ANN202
+    """The RMS error of a dopri5 step from its 4th-order embedded solution, per component against its tolerance."""
+    n2 = y.shape[0]
+    err = 0.0
+    for i in range(n2):
+        e = 0.0
+        for r in range(last + 1):
+            e += DOPRI5_E[r] * stages[r, i]
+        scale = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
+        err += (h * e / scale) ** 2
+    return math.sqrt(err / n2)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _dop853_error(stages, y, y_new, atol, rtol, h, last):  # noqa: ANN001, ANN202
+    """dop853's error: the 5th-order estimate corrected by the 3rd-order one (dop853.f)."""
+    n2 = y.shape[0]
+    err5, err3 = 0.0, 0.0
+    for i in range(n2):
+        e5, e3 = 0.0, 0.0
+        for r in range(last + 1):
+            e5 += DOP853_E5[r] * stages[r, i]
+            e3 += DOP853_E3[r] * stages[r, i]
+        scale = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
+        err5 += (e5 / scale) ** 2
+        err3 += (e3 / scale) ** 2
+    return 0.0 if err5 == 0.0 and err3 == 0.0 else h * err5 / math.sqrt((err5 + 0.01 * err3) * n2)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _dopri5_dense(stages, y, y_new, h, last, dense):  # noqa: ANN001, ANN202
+    """dopri5's 4th-order continuous extension of the step (its rows cost no stage)."""
+    for i in range(y.shape[0]):
+        r0 = y_new[i] - y[i]
+        r1 = h * stages[0, i] - r0
+        dense[0, i] = r0
+        dense[1, i] = r1
+        dense[2, i] = r0 - h * stages[last, i] - r1
+        acc = 0.0
+        for r in range(last + 1):
+            acc += DOPRI5_D[r] * stages[r, i]
+        dense[3, i] = h * acc
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _next_contact_change(shifted, j, tips, last, y, y_new, d0, n, atol):  # noqa: ANN001, ANN202
+    """The first contact from j on whose open/closed state differs between the step's ends (n + 1 if none).
+
+    A contact that only grazes (overlap within the displacement tolerance `atol` on both sides) carries no
+    force worth a step of its own: locating it would only chase zero-overlap chatter with ever smaller steps.
+    The tips at t and t + h are those of stages 0 and `last` (c = 0 and 1).
+    """
+    while j <= n:
+        before = _overlap(shifted, j, tips[0, 0], y, d0, n)
+        after = _overlap(shifted, j, tips[0, last], y_new, d0, n)
+        if (before > 0.0) != (after > 0.0) and max(abs(before), abs(after)) > atol:
+            return j
+        j += 1
+    return j
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _locate_contact_change(shifted, j, theta_event, t, h, tips, last, y, y_new, d0, n, dense, levels, schedule):  # noqa: ANN001, ANN202
+    """theta in (0, 1] of the step where contact j (which changes in the step) opens or closes, located on the step's
+    dense output by Illinois iterations, if before `theta_event` (the first change found so far); else theta_event."""
+    before = _overlap(shifted, j, tips[0, 0], y, d0, n)
+    hi, f_hi = 1.0, _overlap(shifted, j, tips[0, last], y_new, d0, n)
+    if theta_event < 1.0:  # only the first change matters: is this one before it?
+        tip = drive_at(t + theta_event * h, schedule)[0] if j == 0 else 0.0
+        hi = theta_event
+        f_hi = _overlap_on_dense(shifted, j, tip, hi, y, dense, levels, d0, n)
+        if (f_hi > 0.0) == (before > 0.0):
+            return theta_event
+    lo, f_lo, side = 0.0, before, 0
+    for _ in range(MAX_ROOT_ITERATIONS):  # Illinois: regula falsi that halves a stuck end
+        if hi - lo <= EVENT_RESOLUTION:
+            break
+        mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+        if not lo < mid < hi:
+            mid = 0.5 * (lo + hi)
+        tip = drive_at(t + mid * h, schedule)[0] if j == 0 else 0.0
+        d = _overlap_on_dense(shifted, j, tip, mid, y, dense, levels, d0, n)
+        if (d > 0.0) == (before > 0.0):
+            lo, f_lo = mid, d
+            if side == 1:
+                f_hi *= 0.5
+            side = 1
+        else:
+            hi, f_hi = mid, d
+            if side == -1:
+                f_lo *= 0.5
+            side = -1
+    return hi
+
+
 @cache
 def adaptive_kernel(effects: int, high_order: bool) -> Callable:
     """The adaptive Dormand-Prince kernel (dop853 if `high_order`, else dopri5) compiled for the effect set `effects`
@@ -313,45 +410,20 @@ def adaptive_kernel(effects: int, high_order: bool) -> Callable:
                                   tips[1, s], tmp, chain, force, stages[s], su, sv)  # fmt: skip
             stats[3] += last
             if high_order:
-                err5, err3 = 0.0, 0.0
-                for i in range(n2):
-                    e5, e3 = 0.0, 0.0
-                    for r in range(last + 1):
-                        e5 += DOP853_E5[r] * stages[r, i]
-                        e3 += DOP853_E3[r] * stages[r, i]
-                    scale = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
-                    err5 += (e5 / scale) ** 2
-                    err3 += (e3 / scale) ** 2
-                err = 0.0 if err5 == 0.0 and err3 == 0.0 else h * err5 / math.sqrt((err5 + 0.01 * err3) * n2)
+                err = _dop853_error(stages, y, y_new, atol, rtol, h, last)
             else:
-                err = 0.0
-                for i in range(n2):
-                    e = 0.0
-                    for r in range(last + 1):
-                        e += DOPRI5_E[r] * stages[r, i]
-                    scale = atol[i] + rtol * max(abs(y[i]), abs(y_new[i]))
-                    err += (h * e / scale) ** 2
-                err = math.sqrt(err / n2)
+                err = _dopri5_error(stages, y, y_new, atol, rtol, h, last)
             if not math.isfinite(err):
                 stats[5] = 1  # the caller reports a non-finite state
                 break
             # Dense output of this step: dopri5's costs nothing; dop853's three stages are spent only when needed.
             dense_ready = False
             if not high_order:
-                for i in range(n2):
-                    r0 = y_new[i] - y[i]
-                    r1 = h * stages[0, i] - r0
-                    dense[0, i] = r0
-                    dense[1, i] = r1
-                    dense[2, i] = r0 - h * stages[last, i] - r1
-                    acc = 0.0
-                    for r in range(last + 1):
-                        acc += DOPRI5_D[r] * stages[r, i]
-                    dense[3, i] = h * acc
+                _dopri5_dense(stages, y, y_new, h, last, dense)
                 dense_ready = True
             if control.events and h > h_min:
                 theta_event = 2.0
-                if plastic and _plastic_turn_possible(tips, last, y, y_new, dense, chain, n):
+                if plastic and _plastic_turn_possible(tips, last, y, y_new, chain, n):
                     if high_order and not dense_ready:
                         _dop853_dense(effects, t, h, y,
                                       y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv)  # fmt: skip
@@ -359,46 +431,16 @@ def adaptive_kernel(effects: int, high_order: bool) -> Callable:
                         dense_ready = True
                     theta_event = _plastic_turn(precompressed, t, h, y, y_new, dense, levels, tips, last,
                                                 schedule, chain, n)  # fmt: skip
-                for j in range(n + 1):
-                    # The tips at t and t + h are those of stages 0 and `last` (c = 0 and 1).
-                    before = _overlap(shifted, j, tips[0, 0], y, d0, n, 0.0, y, dense, levels, False)
-                    after = _overlap(shifted, j, tips[0, last], y_new, d0, n, 1.0, y, dense, levels, False)
-                    # A contact that only grazes (overlap within the displacement tolerance on both
-                    # sides) carries no force worth a step of its own: locating it would only chase
-                    # zero-overlap chatter with ever smaller steps.
-                    if (before > 0.0) != (after > 0.0) and max(abs(before), abs(after)) > atol[0]:
-                        if high_order and not dense_ready:
-                            _dop853_dense(effects, t, h, y,
-                                          y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv)  # fmt: skip
-                            stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
-                            dense_ready = True
-                        hi, f_hi = 1.0, after
-                        if theta_event < 1.0:  # only the first change matters: is this one before it?
-                            tip = drive_at(t + theta_event * h, schedule)[0] if j == 0 else 0.0
-                            hi = theta_event
-                            f_hi = _overlap(shifted, j, tip, y, d0, n, hi, y, dense, levels, True)
-                            if (f_hi > 0.0) == (before > 0.0):
-                                continue
-                        lo, f_lo, side = 0.0, before, 0
-                        for _ in range(MAX_ROOT_ITERATIONS):  # Illinois: regula falsi that halves a stuck end
-                            if hi - lo <= EVENT_RESOLUTION:
-                                break
-                            mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
-                            if not lo < mid < hi:
-                                mid = 0.5 * (lo + hi)
-                            tip = drive_at(t + mid * h, schedule)[0] if j == 0 else 0.0
-                            d = _overlap(shifted, j, tip, y, d0, n, mid, y, dense, levels, True)
-                            if (d > 0.0) == (before > 0.0):
-                                lo, f_lo = mid, d
-                                if side == 1:
-                                    f_hi *= 0.5
-                                side = 1
-                            else:
-                                hi, f_hi = mid, d
-                                if side == -1:
-                                    f_lo *= 0.5
-                                side = -1
-                        theta_event = hi
+                j = _next_contact_change(shifted, np.int64(0), tips, last, y, y_new, d0, n, atol[0])
+                while j <= n:
+                    if high_order and not dense_ready:
+                        _dop853_dense(effects, t, h, y,
+                                      y_new, stages, dense, tmp, schedule, tips, chain, force, su, sv)  # fmt: skip
+                        stats[3] += DOP853_ALL_STAGES - DOP853_STAGES
+                        dense_ready = True
+                    theta_event = _locate_contact_change(shifted, j, theta_event, t, h, tips, last, y, y_new, d0, n,
+                                                         dense, levels, schedule)  # fmt: skip
+                    j = _next_contact_change(shifted, j + 1, tips, last, y, y_new, d0, n, atol[0])
                 h_event = max(theta_event * h * (1.0 + 1e-7), h_min)
                 h_error = h * max(min_factor, SAFETY * err**exponent) if err > 1.0 else h
                 if theta_event < 1.0 - 1e-6 and h_event <= h_error:

@@ -21,8 +21,8 @@ from numba import njit
 
 from ...base.errors import SceneError, SimulationError
 from ..contact import MAX_OVERLAP, ChainConstants, chain_constants
-from ..drive import Horn, HornDrive, as_schedule, drive_steps, schedule_motion, tip_at_time
-from ..model import EffectSet, accelerations, contact_force, contact_forces, holder_force
+from ..drive import Horn, HornDrive, as_schedule, drive_steps, schedule_motion
+from ..model import EffectSet, contact_force, holder_force
 from ..scene import Scene
 from ..solver import Solver, TimeGrid
 from .base import Block, Integration
@@ -74,30 +74,22 @@ def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, in
     half_dt = 0.5 * dt
     half_dt2 = 0.5 * dt * dt
     drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
-    first = np.int64(0)  # contact 0 as a plain integer: a literal 0 would compile a copy of the contact law for it
     for s in range(lo, hi):
-        u_left = u[0] + (dt * v[0] + half_dt2 * a[0])
-        u[0] = u_left
-        p_left = v[0] + dt_predict * a[0]
-        f_left = contact_force(effects, horn_u[s] - u_left, horn_v[s] - p_left, k[0], d0[0], lam, plastic, first, True)
-        force[0] = f_left
-        for j in range(1, n):
-            uj = u[j] + (dt * v[j] + half_dt2 * a[j])
-            u[j] = uj
-            pj = v[j] + dt_predict * a[j]
-            f = contact_force(effects, u_left - uj, p_left - pj, k[j],
-                              d0[j], lam, plastic, j, True)  # fmt: skip
+        u_left, p_left, f_left = horn_u[s], horn_v[s], 0.0  # contact 0's left side is the tip
+        for j in range(n + 1):
+            if j < n:
+                uj = u[j] + (dt * v[j] + half_dt2 * a[j])
+                u[j] = uj
+                pj = v[j] + dt_predict * a[j]
+            else:  # the wall
+                uj, pj = 0.0, 0.0
+            f = contact_force(effects, u_left - uj, p_left - pj, k[j], d0[j], lam, plastic, j, True)
             force[j] = f
-            a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
-            v[j - 1] += half_dt * (a[j - 1] + a_new)
-            a[j - 1] = a_new
+            if j > 0:
+                a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
+                v[j - 1] += half_dt * (a[j - 1] + a_new)
+                a[j - 1] = a_new
             u_left, p_left, f_left = uj, pj, f
-        f = contact_force(effects, u_left, p_left, k[n], d0[n], lam,
-                          plastic, n, True)  # fmt: skip
-        force[n] = f
-        a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
-        v[n - 1] += half_dt * (a[n - 1] + a_new)
-        a[n - 1] = a_new
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -238,19 +230,21 @@ class ChainStepper:
 
     def start(self, horn_u: float, horn_v: float) -> Block:
         """Set the accelerations for the tip motion at t = 0; return the t = 0 sample."""
-        contact_forces(self._effects, self.u, self.v, self.a, float(horn_u), float(horn_v), self._chain, 0.0,
-                       self.force, True)  # fmt: skip
-        accelerations(self._effects, self.force, self.v, self._chain, self.a)
+        return self._start(lambda out: self._advance(self._state, np.array([float(horn_u)]), np.array([float(horn_v)]),
+                                                     self._chain, 0.0, 0, 1, out))  # fmt: skip
+
+    def _start(self, zero_step: Callable[[Samples], int]) -> Block:
+        """The t = 0 sample, from `zero_step`: one kernel step of length 0 from t = 0, recorded.
+
+        A step of length 0 leaves u and v as they are and computes the contact forces (moving the
+        plastic history) and the accelerations from them, the same operations on the same numbers as a
+        start by `model.contact_forces` and `model.accelerations`: so a Verlet run compiles no model
+        function beside its step loop (those two cost 0.6 s of a first call).
+        """
+        out = self._buffers(1)
+        zero_step(out)
         self.started = True
-        return Block(
-            t=np.zeros(1),
-            u=self.u[None, :].copy(),
-            v=self.v[None, :].copy(),
-            force=self.force[None, :].copy(),
-            horn_u=np.array([float(horn_u)]),
-            horn_v=np.array([float(horn_v)]),
-            first_step=0,
-        )
+        return Block(np.zeros(1), *out, first_step=0)
 
     def advance(self, horn_u: np.ndarray, horn_v: np.ndarray) -> Block:
         """Take len(horn_u) steps; horn_u/horn_v are the tip motion at steps step+1 .. step+len."""
@@ -281,8 +275,9 @@ class ChainStepper:
         """
         schedule = as_schedule(drive)
         pieces = []
-        if not self.started:
-            pieces.append(self.start(*tip_at_time(schedule, self.time)))
+        if not self.started:  # the t = 0 sample: the drive kernel's step of length 0 (its tip at 0 dt = 0)
+            pieces.append(self._start(lambda out: self._advance_drive(self._state, schedule, self._chain, 0.0, 0, 1, 1,
+                                                                      out)))  # fmt: skip
         if steps > 0:
             count = self.output_samples(steps)
             if out is None:
