@@ -154,6 +154,7 @@ class _Members:
             raise ValueError(f"solver.dt = {self.dt:g} s: a whole number of steps must fit between two samples at "
                              f"{rate:g} Hz (a scene from granchain calibrate has one)")  # fmt: skip
         self.run = batch_kernel(EffectSet.of(scene).code)
+        self._no_overlaps = np.zeros((count, 0))  # the contacts' largest overlaps: not recorded here
         chain = c.arrays()
         self.spheres = np.full(count, n, dtype=np.int64)
         self.k = np.tile(c.stiffness, (count, 1))
@@ -198,7 +199,7 @@ class _Members:
         ends = np.full(self.count, last * self.steps_per_sample, dtype=np.int64)
         self.run(self.spheres, self.k, self.d0, self.lam, self.inv_m, self.dts, self.predict, starts, ends, self.every,
                  self.schedules, self.tables, self.rates, self.u, self.v, self.a, self.known, self.plastic,
-                 self.holder, *out)  # fmt: skip
+                 self.holder, *out, self._no_overlaps)  # fmt: skip
         self.known[:] = True
         return out[2]
 

@@ -16,7 +16,9 @@ carries the state it ended in, so a batch can be resumed (an ensemble advanced w
 run resumed from a state a batch returned equals the uninterrupted run bit for bit.
 
 Only the vibrometer's view is kept: the horn-tip velocity and every sphere's velocity at the
-output rate would be T x N per scene; the batch keeps the tip, sphere 1 and sphere N.
+output rate would be T x N per scene; the batch keeps the tip, sphere 1 and sphere N, and each contact's
+largest overlap over the output samples (N+1 numbers: what the elastic check of a design needs of the
+interior contacts, which the three channels cannot give).
 """
 
 from __future__ import annotations
@@ -61,12 +63,26 @@ class BatchOutput:
     output: np.ndarray  # sphere N (the vibrometer's output channel)
     finite: bool  # False when the state became NaN or infinite (the arrays stop being meaningful there)
     state: BatchState | None = None  # the state at the scene's end
+    peak_overlap: np.ndarray | None = None  # (N+1,) each contact's largest overlap [m] at the output samples above
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _overlaps(u, horn_u, d0, n, peak):  # noqa: ANN001, ANN202
+    """peak[j] = max(peak[j], overlap of contact j) for the state u with the tip at horn_u (horn contact first, as
+    `simulate.full_contacts` reads them: d0 + left - right displacement). An empty `peak` records nothing."""
+    if peak.shape[0] == 0:
+        return
+    peak[0] = max(peak[0], d0[0] + horn_u - u[0])
+    for j in range(1, n):
+        peak[j] = max(peak[j], d0[j] + u[j - 1] - u[j])
+    peak[n] = max(peak[n], d0[n] + u[n - 1])
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u0,  # noqa: ANN001, ANN202
-               v0, a0, known, plastic, holder, out_horn, out_first, out_last):  # noqa: ANN001  # fmt: skip
-    """Scene s alone: from its state at step first[s] to step steps[s]; the state arrays move in place."""
+               v0, a0, known, plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
+    """Scene s alone: from its state at step first[s] to step steps[s]; the state arrays move in place; row s of
+    `out_overlap` (when it has columns) gets each contact's largest overlap at the samples written."""
     n = spheres[s]
     u, v, a, force = u0[s, :n], v0[s, :n], a0[s, :n], np.zeros(n + 1)
     horn_u, horn_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
@@ -83,6 +99,9 @@ def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps
     if not known[s]:  # a state that brings its accelerations keeps them
         accelerations(effects, force, v, chain, a)
     out_horn[s, 0], out_first[s, 0], out_last[s, 0] = hv, v[0], v[n - 1]
+    peak = out_overlap[s, : n + 1] if out_overlap.shape[1] > 0 else out_overlap[s, :0]
+    peak[:] = -np.inf
+    _overlaps(u, hu, d0s, n, peak)
     written = 1
     until_record = every[s]
     done = first[s]
@@ -102,6 +121,7 @@ def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps
             if until_record == 0:
                 until_record = every[s]
                 out_horn[s, written], out_first[s, written], out_last[s, written] = horn_v[i - 1], v[0], v[n - 1]
+                _overlaps(u, horn_u[i - 1], d0s, n, peak)
                 written += 1
         done += count
 
@@ -111,22 +131,23 @@ def batch_kernel(effects: int) -> Callable:
     """Compiled batch integrator for the effect set `effects` (`EffectSet.code`, a constant of the closure).
 
     run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,
-        plastic, holder, out_horn, out_first, out_last)
+        plastic, holder, out_horn, out_first, out_last, out_overlap)
     advances scene s of the batch from its state (u[s], v[s], a[s] (S, Nmax), plastic[s] (S, PLASTIC_ROWS,
     Nmax+1), at step first[s]; `known[s]`: a[s] is the state's own, else it is computed) to step steps[s],
     writing every every[s]-th step (and the first) into row s of the out_* arrays, the state arrays moved in
     place to the end state. k, d0 are padded (S, Nmax+1); schedules (S, 1, SCHEDULE_COLUMNS) holds each
     scene's model drive; a scene with rates[s] > 0 is driven by its measured drive instead, whose tables
     (velocity, slope, displacement: `SampledDrive.tables`) are sampled[s] (S, 3, Lmax, padded) at rates[s]
-    [Hz]; holder (S, 3) each scene's `KernelChain.holder`.
+    [Hz]; holder (S, 3) each scene's `KernelChain.holder`. out_overlap (S, Nmax+1) receives each contact's largest
+    overlap [m] at the samples written (padding columns untouched); give it (S, 0) to record none.
     """
 
     @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
     def run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,  # noqa: ANN001, ANN202
-            plastic, holder, out_horn, out_first, out_last):  # noqa: ANN001  # fmt: skip
+            plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
         for s in prange(spheres.shape[0]):
             _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled,
-                       rates, u, v, a, known, plastic, holder, out_horn, out_first, out_last)  # fmt: skip
+                       rates, u, v, a, known, plastic, holder, out_horn, out_first, out_last, out_overlap)  # fmt: skip
 
     return run
 
@@ -194,9 +215,10 @@ def _run_group(effects: EffectSet, members: list[tuple[Scene, Solver, BatchState
     samples = (steps - first) // every + 1
     width = int(samples.max())
     out_horn, out_first, out_last = (np.zeros((count, width)) for _ in range(3))
+    out_overlap = np.zeros((count, nmax + 1))
     run = batch_kernel(effects.code)
     run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,
-        plastic, holder, out_horn, out_first, out_last)  # fmt: skip
+        plastic, holder, out_horn, out_first, out_last, out_overlap)  # fmt: skip
     results = []
     for i, scene in enumerate(scenes):
         m, n = int(samples[i]), scene.spheres
@@ -204,7 +226,8 @@ def _run_group(effects: EffectSet, members: list[tuple[Scene, Solver, BatchState
         finite = bool(np.isfinite(u[i, :n]).all() and np.isfinite(v[i, :n]).all())
         state = BatchState(u[i, :n].copy(), v[i, :n].copy(), a[i, :n].copy(), plastic[i, MAX_OVERLAP:, : n + 1].copy(),
                            int(steps[i]))  # fmt: skip
-        results.append(BatchOutput(scene, t, out_horn[i, :m], out_first[i, :m], out_last[i, :m], finite, state))
+        results.append(BatchOutput(scene, t, out_horn[i, :m], out_first[i, :m], out_last[i, :m], finite, state,
+                                   out_overlap[i, : n + 1].copy()))  # fmt: skip
     return results
 
 

@@ -55,3 +55,19 @@ def test_a_state_given_without_accelerations_starts_as_the_stepper_does_and_a_wr
     np.testing.assert_array_equal(out.first_v, block.v[:, 0])
     with pytest.raises(ValueError, match="output sample"):
         simulate_batch([scene], states=[BatchState(np.zeros(n), np.zeros(n), None, None, 3)])
+
+
+def test_each_contacts_largest_overlap_is_that_of_a_full_simulate_at_the_output_samples():
+    """The interior contacts too (a design's elastic check reads them): the per-contact maxima the batch keeps equal
+    those taken from `simulate`'s every-sphere displacements at the same output samples, bit for bit."""
+    from granchain_ros.physics.contact import chain_constants
+
+    scenes = [_plastic(30e-6, 3.0e-6), load_scene("paper-3", {"duration": 40e-6, "horn.drive.amplitude": 2.0e-6})]
+    for scene, out in zip(scenes, simulate_batch(scenes), strict=True):
+        r = simulate(scene)
+        d0 = chain_constants(scene).static_overlap
+        overlaps = np.column_stack([d0[0] + r.horn_u - r.u[:, 0], d0[None, 1:-1] + r.u[:, :-1] - r.u[:, 1:],
+                                    d0[-1] + r.u[:, -1]])  # fmt: skip
+        assert out.peak_overlap.shape == (scene.spheres + 1,)
+        np.testing.assert_array_equal(out.peak_overlap, overlaps.max(axis=0))
+        assert (out.peak_overlap[1:-1] > d0[1:-1]).all()  # the interior contacts were squeezed past their static overlap
