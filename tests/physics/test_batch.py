@@ -70,4 +70,4 @@ def test_each_contacts_largest_overlap_is_that_of_a_full_simulate_at_the_output_
                                     d0[-1] + r.u[:, -1]])  # fmt: skip
         assert out.peak_overlap.shape == (scene.spheres + 1,)
         np.testing.assert_array_equal(out.peak_overlap, overlaps.max(axis=0))
-        assert (out.peak_overlap[1:-1] > d0[1:-1]).all()  # the interior contacts were squeezed past their static overlap
+        assert (out.peak_overlap[1:-1] > d0[1:-1]).all()  # the interior contacts squeezed past their static overlap

@@ -1,9 +1,10 @@
 """One round of candidates: scenes in one `simulate_batch` call, measured against a target.
 
 `evaluate_scenes` runs in this process or on a Dask worker (module level, picklable). The search's
-elastic screen reads the horn and wall contacts from the batch's channels (tip, sphere 1, sphere N
-velocities, integrated to displacements); the interior contacts need every sphere, so the finalists
-are checked on full runs (`full_contacts`) and the verification run checks every contact again.
+elastic screen (and the margin grid's) reads every contact from the batch: each contact's largest
+overlap at the output samples (`BatchOutput.peak_overlap`), the same samples a full run's
+`full_contacts` reads. The finalists are still checked on full runs and the verification run checks
+every contact again, on another method.
 """
 
 from __future__ import annotations
@@ -44,9 +45,19 @@ def _integral(v: np.ndarray, dt: float) -> np.ndarray:
     return u
 
 
+def peak_contacts(scene: Scene, peak_overlap: np.ndarray) -> dict:
+    """Every contact's excess over the yield onset from each contact's largest overlap (N+1, horn contact first:
+    `BatchOutput.peak_overlap`); the sphere contacts as one, the most loaded, as `full_contacts` gives them."""
+    peaks = {"horn": float(peak_overlap[0]), "wall": float(peak_overlap[-1])}
+    if scene.spheres > 1:
+        peaks["sphere"] = float(np.max(peak_overlap[1:-1]))
+    return contact_excess(scene, peaks)
+
+
 def screen_contacts(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray, last_v: np.ndarray) -> dict:
-    """Horn and wall contacts' excess over the yield onset from the batch's three channels (and the sphere contact
-    of a 2-sphere chain)."""
+    """Horn and wall contacts' excess over the yield onset from the three channels alone (tip, sphere 1, sphere N
+    velocities, integrated; and the sphere contact of a 2-sphere chain): for outputs that lack each contact's
+    largest overlap."""
     d0 = chain_constants(scene).static_overlap
     dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
     horn = float(np.max(d0[0] + _integral(horn_v, dt) - _integral(first_v, dt)))
@@ -67,9 +78,11 @@ def full_contacts(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> dict:
     return contact_excess(scene, peaks)
 
 
-def measure(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray) -> dict:
+def measure(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray,
+            peak_overlap: np.ndarray | None = None) -> dict:  # fmt: skip
     """The numbers a target is checked on: `run_metrics`', the largest impulse's band (`band_centre`, `band_width`
-    [Hz], None without a train: analysis/band.py) and the contacts' excess over the yield onset."""
+    [Hz], None without a train: analysis/band.py) and the contacts' excess over the yield onset (every contact
+    when `peak_overlap` is given, else the horn and wall ones from the channels)."""
     from ...analysis.band import impulse_band
     from ...analysis.metrics import run_metrics
 
@@ -77,7 +90,10 @@ def measure(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray
     band = impulse_band(output, scene.output_rate)
     m["band_centre"] = band.centre if band else None
     m["band_width"] = band.width if band else None
-    m["contacts"] = screen_contacts(scene, t, horn_v, first_v, output)
+    if peak_overlap is not None:
+        m["contacts"] = peak_contacts(scene, peak_overlap)
+    else:
+        m["contacts"] = screen_contacts(scene, t, horn_v, first_v, output)
     return m
 
 
@@ -96,7 +112,7 @@ def evaluate_scenes(scene_dicts: list[dict[str, Any]], numba_threads: int | None
             out.append({"error": "the state became non-finite"})
             continue
         try:
-            out.append(_plain(measure(scene, r.t, r.horn_v, r.first_v, r.output)))
+            out.append(_plain(measure(scene, r.t, r.horn_v, r.first_v, r.output, r.peak_overlap)))
         except (ValueError, FloatingPointError) as exc:
             out.append({"error": f"analysis failed: {exc}"})
     return out

@@ -102,6 +102,11 @@ def _sampler(kind: str, seed: int, round_size: int) -> Any:
     return optuna.samplers.TPESampler(seed=seed, n_startup_trials=min(round_size, 16))
 
 
+def log_scale(axis: Any) -> bool:
+    """A continuous range searched (and gridded) on a log scale: positive, spanning a factor of 4 or more."""
+    return axis.low is not None and axis.low > 0 and axis.high / axis.low >= 4
+
+
 def _distributions(target: Target) -> tuple[dict[str, Any], dict[str, Any]]:
     """(searched scene keys -> Optuna distribution, fixed scene keys -> value)."""
     import optuna.distributions as d
@@ -111,8 +116,7 @@ def _distributions(target: Target) -> tuple[dict[str, Any], dict[str, Any]]:
         if axis.fixed is not None:
             fixed[axis.key] = axis.fixed
         elif axis.low is not None:
-            log = axis.low > 0 and axis.high / axis.low >= 4
-            searched[axis.key] = d.FloatDistribution(axis.low, axis.high, log=log)
+            searched[axis.key] = d.FloatDistribution(axis.low, axis.high, log=log_scale(axis))
         else:
             searched[axis.key] = d.CategoricalDistribution(list(axis.values))
     return searched, fixed
