@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from .grid import GridResult, all_but, neighbour_steps
 from .search import DesignResult
 
 _PARAMS = {
@@ -37,19 +38,61 @@ def _num(x: Any, fmt: str) -> str:
     return "-" if x is None else fmt.format(x)
 
 
+def _axis_words(key: str, values: tuple, scale: str) -> str:
+    label = _PARAMS.get(key, (key,))[0]
+    if scale == "fixed":
+        return _shown(key, values[0])
+    if scale in ("whole", "set"):
+        if scale == "whole" and len(values) > 2 and list(values) == list(range(values[0], values[-1] + 1)):
+            return f"{label} {values[0]}..{values[-1]} (every whole number)"
+        return f"{label} {{{', '.join(str(v) for v in values)}}}"
+    ends = f"{_shown(key, values[0])} to {_shown(key, values[-1]).removeprefix(label + ' ')}"
+    step = f"x{values[1] / values[0]:.4g}" if scale == "log" else f"+{(values[1] - values[0]):.4g}"
+    return f"{ends}, {len(values)} levels {scale} ({step} a step)"
+
+
+def grid_lines(result: GridResult) -> list[str]:
+    """The grid: cells evaluated, its axes and resolution, how many cells meet, the best one, and how much the yield
+    excess moves between neighbouring cells near the target (what the resolution leaves unseen)."""
+    met = result.meeting
+    lines = [f"grid: {result.evaluated} of {result.cells} cells evaluated ({result.rounds} rounds, "
+             f"{result.timings.get('search', 0.0):.1f} s), {len(met)} meet the target"]  # fmt: skip
+    varied = [k for k, sc in result.scales.items() if sc != "fixed"]
+    fixed = [k for k, sc in result.scales.items() if sc == "fixed"]
+    lines.append("  axes: " + "; ".join(_axis_words(k, result.axes[k], result.scales[k]) for k in varied))
+    if fixed:
+        lines.append("  fixed: " + ", ".join(_axis_words(k, result.axes[k], "fixed") for k in fixed))
+    if met:
+        best = met[0]
+        contacts = _contacts(best.metrics.get("contacts", {}))
+        lines.append(f"  best meeting cell {best.number}: " + ", ".join(_shown(k, best.params[k]) for k in varied)
+                     + f"; peak {best.peak:.4g} m/s, contacts / yield onset {contacts}")  # fmt: skip
+    steps = neighbour_steps(result, lambda c: all_but(c, "elastic"))
+    near = [c for c in result.candidates if all_but(c, "elastic")]
+    if near and steps:
+        lines.append(f"  resolution: between neighbouring cells, one of which meets all but the elastic constraint "
+                     f"({len(near)} cells), the largest contact's yield excess moves by at most "
+                     + ", ".join(f"{v:.3g} along {_PARAMS.get(k, (k,))[0]}" for k, v in steps.items()))  # fmt: skip
+    return lines
+
+
 def summary_lines(result: DesignResult) -> list[str]:
     t = result.target
     met = sum(1 for c in result.candidates if c.meets)
-    lines = [f"target: {t.describe()} (base scene {t.scene})",
-             f"search: {len(result.candidates)} candidates in the study ({result.evaluated} run now, "
-             f"{result.rounds} rounds, {result.timings.get('search', 0.0):.1f} s), {met} meet the target; "
-             f"study {result.study_name} in {result.study_url}"]  # fmt: skip
+    lines = [f"target: {t.describe()} (base scene {t.scene})"]
+    if isinstance(result, GridResult):
+        lines += grid_lines(result)
+    else:
+        lines.append(f"search: {len(result.candidates)} candidates in the study ({result.evaluated} run now, "
+                     f"{result.rounds} rounds, {result.timings.get('search', 0.0):.1f} s), {met} meet the target; "
+                     f"study {result.study_name} in {result.study_url}")  # fmt: skip
     for c, why in result.finalists:
         lines.append(f"  finalist {c.number}: peak {c.peak:.3g} m/s: {why}")
     shown = result.design or result.closest
     if shown is None:
         return lines
-    lines.append(("design: " if result.found else "closest candidate: ")
+    grid = isinstance(result, GridResult)
+    lines.append(("design: " if result.found else "closest cell: " if grid else "closest candidate: ")
                  + ", ".join(_shown(k, v) for k, v in shown.params.items()))  # fmt: skip
     if result.found:
         v = result.verification

@@ -528,6 +528,11 @@ def provenance(result: DesignResult, c: Candidate | None = None) -> dict[str, An
         },  # fmt: skip
         "version": __version__,
     }
+    axes = getattr(result, "axes", None)
+    if axes is not None:  # an exhaustive grid (grid.GridResult): its axes and the cell, instead of a study
+        del section["seed"], section["study"]
+        section["grid"] = {"levels": result.levels, "cells": result.cells, "cell": c.number,
+                           "axes": {k: list(v) for k, v in axes.items()}}  # fmt: skip
     margin = result.margins.get(c.number)
     if margin is not None:
         section["margin"] = {"amplitude": margin.amplitude, "precompression": margin.precompression,
