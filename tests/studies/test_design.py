@@ -273,8 +273,8 @@ def test_design_help_lists_every_flag(capsys):
     with pytest.raises(SystemExit):
         main(["design", "--help"])
     text = capsys.readouterr().out
-    for flag in ("--budget", "--seed", "--study", "--study-name", "--round", "--sampler", "--scene", "--lab", "--out",
-                 "--report", "--workers", "--scheduler"):  # fmt: skip
+    for flag in ("--budget", "--seed", "--grid", "--study", "--study-name", "--round", "--sampler", "--scene", "--lab",
+                 "--out", "--report", "--workers", "--scheduler"):  # fmt: skip
         assert flag in text
 
 
@@ -383,3 +383,123 @@ def test_violations_read_the_target():
     assert violations(band, {**inside, "band_centre": 55e3, "band_width": 66e3})["band"] == pytest.approx(0.2)
     assert violations(band, {**inside, "band_centre": None, "band_width": None})["band"] == 2.0  # no train
     assert "band" not in violations(t, inside)  # asked for only when the target has a band
+
+
+GRID = """\
+scene: paper-6
+duration: 400.0e-6
+target:
+  order: 2
+  peak: {{min: {peak}}}
+constraints: {{elastic: true, max_tip_amplitude: 3.0e-6}}
+search:
+  spheres: 2
+  tip_amplitude: [0.3e-6, 0.8e-6]
+"""
+
+
+def test_the_grid_finds_the_known_answer_and_meets_in_the_cells_a_hand_evaluation_finds(tmp_path):
+    """The known answer (2 spheres at 0.5 um: f/2 at 0.305 m/s) lies inside the grid 0.3-0.8 um; the grid's meeting
+    cells are those the same cells, built by hand and evaluated one by one, meet; the best goes the finalist path
+    (a full run of every contact, dop853) and is the design."""
+    from granchain_ros.studies.design import design_grid
+    from granchain_ros.studies.design.constraints import violations
+
+    path = _target(tmp_path, GRID.format(peak=0.25))
+    result = design_grid(path, levels=6, round_size=4)
+    amplitudes = np.linspace(0.3e-6, 0.8e-6, 6)  # a factor 2.7 < 4: the search samples it linearly, so the grid
+    assert result.axes["horn.drive.amplitude"] == pytest.approx(tuple(amplitudes), rel=1e-15)
+    assert result.cells == result.evaluated == 6 and result.rounds == 2 and not result.interrupted
+    by_hand = evaluate_scenes([load_scene("paper-6", {"chain.spheres": 2, "horn.drive.amplitude": a,
+                                                      "duration": SHORT}).raw for a in amplitudes])  # fmt: skip
+    meets = [all(v <= 0 for v in violations(result.target, m).values()) for m in by_hand]
+    assert [c.meets for c in result.candidates] == meets and 0 < sum(meets) < 6
+    assert result.found and result.design.meets and result.verification.agrees
+    assert result.design.params["horn.drive.amplitude"] in set(amplitudes[meets])
+    assert result.scene.raw["design"]["grid"]["cells"] == 6
+
+
+def test_the_grid_spaces_ranges_as_the_search_samples_them_and_counts_every_cell(tmp_path):
+    from granchain_ros.studies.design.grid import grid_axes, grid_cells
+
+    path = _target(tmp_path, "target: {order: 3}\nsearch: {spheres: [2, 4], tip_amplitude: [1.0e-7, 3.0e-6], "
+                   "precompression: [0.01, 0.02], wall: [acrylic, ptfe], cycles: 20}\n")  # fmt: skip
+    axes, scales = grid_axes(load_target(path), 3)
+    assert axes["chain.spheres"] == (2, 3, 4) and axes["wall.material"] == ("acrylic", "ptfe")
+    assert axes["horn.drive.amplitude"] == pytest.approx((1e-7, math.sqrt(3e-13), 3e-6), rel=1e-12)  # log: x30
+    assert axes["precompression"] == pytest.approx((0.01, 0.015, 0.02), rel=1e-12)  # linear: x2 < 4
+    assert axes["horn.drive.cycles"] == (20,) and scales["horn.drive.cycles"] == "fixed"
+    cells = grid_cells(axes)
+    assert len(cells) == 3 * 3 * 3 * 2 and len({tuple(c.values()) for c in cells}) == len(cells)
+
+
+@pytest.mark.parametrize(
+    ("flags", "expected"),
+    [
+        (["--grid", "1"], "target error: --grid = 1: must be a whole number from 2 to 1000"),
+        (["--grid", "1001"], "target error: --grid = 1001: must be a whole number from 2 to 1000"),
+        (["--grid", "four"], "option error: granchain design: argument --grid: 'four' is not a whole number"),
+        (["--grid", "4", "--budget", "10"], "option error: --budget = 10: a search's flag; --grid evaluates every"),
+        (["--grid", "4", "--study", "sqlite:///x.db"], "option error: --study = sqlite:///x.db: a search's flag"),
+    ],
+)
+def test_bad_grid_values_give_one_line_and_exit_2(tmp_path, capsys, flags, expected):
+    path = _target(tmp_path, GRID.format(peak=0.25))
+    assert main(["design", str(path), "--out", str(tmp_path / "D.yaml"), *flags]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("granchain: " + expected), err
+    assert not (tmp_path / "D.yaml").exists()
+
+
+def test_the_screen_and_the_margin_grid_flag_an_interior_contact_past_yield():
+    """paper-6 at 2 um for 200 us: a sphere contact 1.017x the yield onset while the horn (0.71x) and the wall
+    (0.95x) are below it. The batch's per-contact overlaps give the full run's numbers, so the screen and the margin
+    grid (both `evaluate_scenes`) refuse it; the horn and wall channels alone would have passed it."""
+    from granchain_ros.physics.batch import simulate_batch
+    from granchain_ros.physics.simulate import simulate
+    from granchain_ros.studies.design.constraints import violations
+    from granchain_ros.studies.design.evaluate import full_contacts, screen_contacts
+
+    scene = load_scene("paper-6", {"horn.drive.amplitude": 2.0e-6, "duration": 200e-6})
+    [m] = evaluate_scenes([scene.raw])
+    r = simulate(scene)
+    assert m["contacts"] == pytest.approx(full_contacts(scene, r.u, r.horn_u), rel=1e-12)
+    assert m["contacts"]["sphere"] == pytest.approx(1.0167, abs=1e-3)
+    assert m["contacts"]["horn"] < 1.0 and m["contacts"]["wall"] < 1.0
+    [out] = simulate_batch([scene])
+    assert max(screen_contacts(scene, out.t, out.horn_v, out.first_v, out.output).values()) < 1.0  # the old screen
+    target = load_target_text("target: {order: 2}\nsearch: {tip_amplitude: [1.0e-7, 3.0e-6]}\n")  # elastic by default
+    assert violations(target, m)["elastic"] == pytest.approx(0.0167, abs=1e-3)
+    margin = search._margin(target, [m] * len(search.MARGIN_LEVELS) ** 2)
+    assert not margin.meets.any() and margin.level == 0.0
+
+
+def load_target_text(text: str):
+    import yaml
+
+    from granchain_ros.studies.design import parse_target
+
+    return parse_target(yaml.safe_load(text))
+
+
+def test_ctrl_c_stops_a_grid_after_the_round_writes_nothing_and_exits_130(tmp_path):
+    import signal
+    import subprocess
+    import sys
+
+    path = _target(tmp_path, GRID.format(peak=0.25))
+    cmd = [sys.executable, "-m", "granchain_ros.cli", "design", str(path), "--grid", "400", "--round", "8",
+           "--out", str(tmp_path / "D.yaml")]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    done_now = 0
+    while done_now < 8:  # a round is in (off a terminal the bar writes a line a quarter)
+        line = proc.stderr.readline()
+        assert line, proc.stderr.read()
+        found = re.match(r"design grid (\d+)/400 cells", line)
+        done_now = int(found.group(1)) if found else 0
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    cut = re.search(r"design grid interrupted after (\d+) of 400 cells; nothing written", err)
+    assert cut and 8 <= int(cut.group(1)) < 400 and int(cut.group(1)) % 8 == 0, err  # whole rounds, not all
+    assert not (tmp_path / "D.yaml").exists() and not (tmp_path / "D.closest.yaml").exists()
