@@ -114,7 +114,7 @@ def test_an_impossible_target_exits_1_naming_the_binding_constraint(tmp_path, ca
     err = capsys.readouterr().err
     assert code == 1
     line = [x for x in err.splitlines() if x.startswith("granchain: no design")][0]
-    assert re.search(r"elastic: every f/2 train found .* needs 1\.\d\dx the yield onset at the sphere contact", line)
+    assert re.search(r"elastic: every f/2 train found .* needs 1\.\d{3}x the yield onset at the sphere contact", line)
     assert not out.exists()
     closest = load_scene(str(tmp_path / "DESIGN.closest.yaml"))
     assert closest.raw["design"]["closest_candidate"] is True

@@ -135,7 +135,7 @@ def binding_constraint(target: Target, candidates: list[Candidate]) -> str:
         where = max(best.metrics["contacts"], key=best.metrics["contacts"].get)
         return (
             f"elastic: every {train_name(target)} found with the peak asked ({len(alone['elastic'])} candidates) "
-            f"needs {1 + best.violations['elastic']:.2f}x the yield onset at the {where} contact"
+            f"needs {1 + best.violations['elastic']:.3f}x the yield onset at the {where} contact"
         )
     if alone.get("peak"):
         best = max(alone["peak"], key=lambda c: c.peak)

@@ -171,10 +171,11 @@ def _measurements(measured: GridResult | None, base: dict, axes: dict[str, tuple
     return [c.metrics for c in measured.candidates]
 
 
-def neighbour_steps(result: GridResult, only: Callable[[Candidate], bool] | None = None) -> dict[str, float]:
-    """The largest change of the yield excess (the largest contact's peak pressure / onset) between neighbouring
-    cells along each continuous axis (scene key -> largest |difference|), over the pairs of cells that ran where
-    either cell passes `only` (default: every pair): how much the grid's resolution leaves unseen between cells."""
+def neighbour_steps(result: GridResult, only: Callable[[Candidate], bool] | None = None) -> dict[str, tuple]:
+    """How much the yield excess (the largest contact's peak pressure / onset) changes from a cell to its neighbour
+    along each continuous axis, over the pairs of cells that ran and both pass `only` (default: every pair):
+    scene key -> (median, largest |difference|, pairs); an axis without such a pair is left out. What the grid's
+    resolution leaves unseen between two cells that both show the train."""
     index = {tuple(c.params[k] for k in result.axes): c for c in result.candidates if not c.metrics.get("error")}
     out = {}
     keys = list(result.axes)
@@ -182,16 +183,17 @@ def neighbour_steps(result: GridResult, only: Callable[[Candidate], bool] | None
         if result.scales[name] not in ("log", "linear"):
             continue
         values = result.axes[name]
-        largest = 0.0
+        steps = []
         for cell, c in index.items():
             i = values.index(cell[a])
             if i + 1 == len(values):
                 continue
             other = index.get(cell[:a] + (values[i + 1],) + cell[a + 1 :])
-            if other is None or (only is not None and not (only(c) or only(other))):
+            if other is None or (only is not None and not (only(c) and only(other))):
                 continue
             x = max(c.metrics.get("contacts", {}).values(), default=0.0)
             y = max(other.metrics.get("contacts", {}).values(), default=0.0)
-            largest = max(largest, abs(x - y))
-        out[name] = largest
+            steps.append(abs(x - y))
+        if steps:
+            out[name] = (float(np.median(steps)), float(max(steps)), len(steps))
     return out

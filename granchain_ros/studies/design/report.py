@@ -70,9 +70,10 @@ def grid_lines(result: GridResult) -> list[str]:
     steps = neighbour_steps(result, lambda c: all_but(c, "elastic"))
     near = [c for c in result.candidates if all_but(c, "elastic")]
     if near and steps:
-        lines.append(f"  resolution: between neighbouring cells, one of which meets all but the elastic constraint "
-                     f"({len(near)} cells), the largest contact's yield excess moves by at most "
-                     + ", ".join(f"{v:.3g} along {_PARAMS.get(k, (k,))[0]}" for k, v in steps.items()))  # fmt: skip
+        lines.append(f"  resolution: between neighbouring cells that both meet all but the elastic constraint ("
+                     f"{len(near)} cells), the largest contact's yield excess moves by "
+                     + "; ".join(f"median {med:.3g}, at most {top:.3g} along {_PARAMS.get(k, (k,))[0]} ({n} pairs)"
+                                 for k, (med, top, n) in steps.items()))  # fmt: skip
     return lines
 
 
