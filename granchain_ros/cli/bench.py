@@ -83,8 +83,9 @@ class Benchmark:
 #: studies/benchmarks/ and one entry here.
 BENCHMARKS: tuple[Benchmark, ...] = (
     Benchmark("compile", "numba's compile time: each method's first call on a fresh cache against the cached call",
-              _compile_arguments, None,
-              lambda a, emit: _module("compile").compile_times(a.scene, a.duration, **_methods(a), emit=emit)),
+              _compile_arguments, 3,
+              lambda a, emit: _module("compile").compile_times(a.scene, a.duration, **_methods(a), repeats=a.repeats,
+                                                               emit=emit)),  # fmt: skip
     Benchmark("throughput", "ns per sphere-step of the chain kernel against a plain scalar loop",
               _throughput_arguments, 5,
               lambda a, emit: _module("throughput").throughput(sizes=a.sizes, repeats=a.repeats, emit=emit)),

@@ -56,29 +56,57 @@ def _end_to_end(scene: str, cache: str) -> float:
     return time.perf_counter() - start
 
 
+#: The issue's goals [s] (28): the first call on a fresh cache per method, and what each further effect set adds.
+FIRST_CALL_GOAL = {"verlet": 3.0, "rk4": 8.0, "dopri5": 8.0, "dop853": 8.0}
+FURTHER_GOAL = 4.0
+
+
+def _cell(values: list[float], signed: bool = False) -> str:
+    """The minimum of the rounds, and with more than one round their range in brackets."""
+    form = "{:+.2f}" if signed else "{:.2f}"
+    best = form.format(min(values))
+    return best if len(values) == 1 else f"{best} ({min(values):.2f}-{max(values):.2f})"
+
+
+def _goal(method: str, first: float, further: float) -> str:
+    words = []
+    if method in FIRST_CALL_GOAL:
+        goal = FIRST_CALL_GOAL[method]
+        words.append(f"first <= {goal:g} s: " + ("met" if first <= goal else "missed"))
+    words.append(f"further <= {FURTHER_GOAL:g} s: " + ("met" if further <= FURTHER_GOAL else "missed"))
+    return "; ".join(words)
+
+
 def compile_times(scene: str = "paper-6", duration: float = 20e-6, methods: Sequence[str] = TIMED_METHODS,
-                  emit: Callable[[str], None] = print) -> list[dict]:  # fmt: skip
-    """First call (fresh cache), cached call and a further effect set, per method, with no-effect rows beside."""
+                  repeats: int = 3, emit: Callable[[str], None] = print) -> list[dict]:  # fmt: skip
+    """First call (fresh cache), cached call and a further effect set, per method, with no-effect rows beside; each
+    measured `repeats` times, every round in a fresh cache (the minimum is the figure, the range the spread)."""
     base = {"duration": duration}
     emit(f"{scene}, {duration * 1e6:g} us: wall time of the `simulate` call [s] in a child process, each method with "
-         "a fresh, empty NUMBA_CACHE_DIR of its own.")  # fmt: skip
+         f"a fresh, empty NUMBA_CACHE_DIR of its own; the minimum of {repeats} rounds (a fresh cache each), their "
+         "range in brackets.")  # fmt: skip
     emit("")
-    emit("| method | effects | first call (compiles) | cached call | + a further effect set (compiles) |")
-    emit("|---|---|---|---|---|")
+    emit("| method | effects | first call (compiles) | cached call | + a further effect set (compiles) | goal |")
+    emit("|---|---|---|---|---|---|")
     rows = []
     for method in methods:
         for label, overrides in (("the scene's", base), ("none", {**base, **BARE})):
-            with tempfile.TemporaryDirectory(prefix="granchain-compile-") as cache:
-                first = _child(scene, overrides, method, cache)
-                cached = _child(scene, overrides, method, cache)
-                further = _child(scene, {**base, **FURTHER}, method, cache) - cached
-            rows.append({"method": method, "effects": label, "first": first, "cached": cached, "further": further})
-            emit(f"| {method} | {label} | {first:.2f} | {cached:.2f} | {further:+.2f} |")
+            firsts, cacheds, furthers = [], [], []
+            for _ in range(repeats):
+                with tempfile.TemporaryDirectory(prefix="granchain-compile-") as cache:
+                    firsts.append(_child(scene, overrides, method, cache))
+                    cacheds.append(_child(scene, overrides, method, cache))
+                    furthers.append(_child(scene, {**base, **FURTHER}, method, cache) - cacheds[-1])
+            first, cached, further = min(firsts), min(cacheds), min(furthers)
+            rows.append({"method": method, "effects": label, "first": first, "cached": cached, "further": further,
+                         "first_rounds": firsts, "further_rounds": furthers})  # fmt: skip
+            goal = _goal(method, first, further) if label == "the scene's" else ""
+            emit(f"| {method} | {label} | {_cell(firsts)} | {_cell(cacheds)} | {_cell(furthers, True)} | {goal} |")
     with tempfile.TemporaryDirectory(prefix="granchain-compile-") as cache:
         _child(scene, base, "verlet", cache)
         end_to_end = min(_end_to_end(scene, cache) for _ in range(3))
     emit("")
     emit(f"`granchain simulate {scene} --set duration=2e-5` end to end with its kernels cached (imports included, "
-         f"minimum of 3): {end_to_end:.2f} s.")  # fmt: skip
+         f"minimum of 3): {end_to_end:.2f} s (goal <= 1.0 s: {'met' if end_to_end <= 1.0 else 'missed'}).")  # fmt: skip
     rows.append({"method": "granchain simulate", "effects": "the scene's", "end_to_end": end_to_end})
     return rows
