@@ -93,7 +93,7 @@ DOP853_STAGES, DOP853_DENSE = 13, 7
 DOP853_ALL_STAGES = 16
 
 
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+@njit(cache=True, nogil=True, error_model="numpy")
 def _dense(theta, y0, dense, levels, i):  # noqa: ANN001, ANN202
     """y_i at theta in [0, 1] of the step: y0 + theta (R0 + (1-theta) (R1 + theta (R2 + (1-theta) (R3 + ...)))).
 
