@@ -7,8 +7,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .periodicity import impulse_order, impulses, spectral_order, sustained_order
-from .spectrum import amplitude_spectrum, impulse_period, spectral_lines
+from .periodicity import impulse_order, impulses, sustained_order
+from .spectrum import amplitude_spectrum, impulse_period, locking_order, spectral_lines
 
 if TYPE_CHECKING:
     from ..physics.scene import Scene
@@ -19,7 +19,8 @@ def run_metrics(scene: Scene, rate: float, horn_v: np.ndarray, first_v: np.ndarr
     regime map's and the paper-drive study's numbers, the batch benchmark's check."""
     f = scene.drive.frequency
     lines = spectral_lines(amplitude_spectrum(output, rate))
-    k_spec, k_imp = spectral_order(output, rate, f), impulse_order(output, rate, f)
+    # `periodicity.spectral_order`'s reading of the same spectrum (computed once: the FFT is most of a row's cost).
+    k_spec, k_imp = locking_order(lines.lowest, f), impulse_order(output, rate, f)
     # Over the last drive periods of the burst: meaningful for a long drive (the regime map's 60-cycle sweep).
     k_sustained, residual = sustained_order(output, rate, f, scene.drive.duration)
     return {

@@ -57,9 +57,10 @@ class ProgressBar:
         eta = elapsed / fraction - elapsed if fraction > 0 else float("nan")
         bar = "#" * filled + "-" * (self.width - filled)
         start = "\r" if self.tty else ""
-        sys.stderr.write(f"{start}{self.label} [{bar}] {100 * fraction:5.1f}%  {elapsed:6.1f} s, {eta:5.1f} s left")
-        if fraction >= 1.0 or not self.tty:
-            sys.stderr.write("\n")
+        end = "\n" if fraction >= 1.0 or not self.tty else ""
+        # One write: a signal handled between a line and its newline put the interrupted message on the bar's line.
+        text = f"{self.label} [{bar}] {100 * fraction:5.1f}%  {elapsed:6.1f} s, {eta:5.1f} s left"
+        sys.stderr.write(f"{start}{text}{end}")
         sys.stderr.flush()
 
 

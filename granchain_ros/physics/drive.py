@@ -19,12 +19,12 @@ them perform the same floating-point operations on the same numbers, so they agr
 bit: a chain fed the streamed samples and a kernel that evaluates the drive itself compute
 the same run.
 
-Compiled once for every method and effect set: the entry points (`drive_at`, `drive_steps`,
-`drive_times`) and `_response` are ordinary compiled functions that the kernels call. Only the
-elementary functions (`_sincos`, `_exp`) and a burst's phases are inlined at numba's IR level
-into the loops that use them: a call between compiled functions is not inlined by LLVM
-(measured: verlet on paper-6 ran 1.6x slower with them called), and the loops over steps
-vectorise only with their bodies inline.
+Compiled once for every method and effect set, and only once: every entry point (`drive_at`,
+`drive_steps`, `drive_times`) goes through `drive_times` and its three phase loops, the only copies
+of the closed form. A burst's phases (`_free`, `_resonant_burst`, `_sine_burst`) are inlined at
+numba's IR level into their loop; the elementary functions `_sincos` and `_exp` are ordinary calls
+(inlined into every site, they were deep-copied and typed again at each: a third more compile time
+for the same run time, docs/methods.md).
 
 A drive is a schedule of bursts (`Horn.schedule()`, `HornDrive.schedule()`): one row per
 burst, [start, life, kind, amplitude, w, t_burst, decay, w_d, Re h, Im h, x_end, v_end]
@@ -37,7 +37,7 @@ envelope has fallen by 2^-80 (RINGDOWN_DECAYS decay times), after which its cont
 The tone burst's own sine (no resonance) is libm's, as `ToneBurst.displacement` computes it.
 The resonant response uses this module's sin/cos and exp: fdlibm's polynomials (Sun
 Microsystems' freely distributable libm, __kernel_sin, __kernel_cos, __ieee754_exp) behind a
-Cody-Waite reduction, written without branches so numba vectorises `drive_steps`. They are
+Cody-Waite reduction, written without branches (selects, so a loop over them could vectorise). They are
 within one unit in the last place of libm (the tests measure it); arguments beyond 2^20 pi/2
 (1.6e6 rad: 3.6 s at 73 kHz) lose accuracy only as fast as the argument w t itself does.
 """
@@ -311,7 +311,7 @@ def _resonant_burst(tau, w, decay, wd, hr, hi):  # noqa: ANN001, ANN202
 
 # One loop per phase of a burst (the bare burst; the resonator's burst and its ring-down), over every time
 # handed in, each adding its phase's response where tau = t - start lies in that phase and nothing elsewhere
-# (a select, not a branch: the loop vectorises). These three are the only copies of the closed form: every
+# (a select, not a branch). These three are the only copies of the closed form: every
 # entry point (`drive_times`, `drive_steps`, `drive_at`) goes through them, so each method compiles them once.
 
 
