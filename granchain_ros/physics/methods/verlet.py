@@ -61,8 +61,9 @@ def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, in
                  holder):  # noqa: ANN001  # fmt: skip
     """Velocity-Verlet steps of the state (u, v, a, force), in place, to the tip at horn_u[s], horn_v[s], s = lo..hi-1.
 
-    One pass over the chain per step: sphere j's new position, contact j's force, then
-    sphere j-1's new acceleration and velocity (both its contacts are known by then). The
+    One pass over the contacts j = 0..N per step: sphere j's new position (the tip left of contact
+    0, the wall right of contact N), contact j's force, then sphere j-1's new acceleration and
+    velocity (both its contacts are known by then): one site of the contact law, inlined once. The
     velocity-dependent forces at t_{n+1} (contact damping, the holder's drag) take the velocity
     v_n + dt_predict a_n: dt_predict = dt, the predicted velocity (granchain's default), or dt / 2,
     the half-step velocity of the paper's scheme (`solver.damping_velocity`); both keep the scheme
