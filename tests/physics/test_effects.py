@@ -281,3 +281,36 @@ def test_an_effect_that_is_off_is_not_in_the_machine_code():
     bare, full = machine_code(EffectSet().code), machine_code(EffectSet(True, True, True, True, True).code)
     assert "tanh" in full and "tanh" not in bare
     assert "plastic_force" in full and "plastic_force" not in bare
+
+
+def test_a_first_verlet_run_compiles_only_what_its_effect_set_needs(tmp_path):
+    """What a first Verlet run compiles (a child process with a fresh, empty cache): no model function beside its
+    step loop (the t = 0 sample is a step of length 0), no plastic law for a set without plasticity (numba types
+    `if effects & PLASTICITY:` unless `model.plastic_law` answers for the literal code), one closed form of the
+    drive; and the contact law of a set with plasticity does compile the plastic law (so the check can fail)."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    child = """
+import json
+import numpy as np
+from numba import njit
+from granchain_ros.physics import drive, load_scene, model, simulate
+compiled = lambda: {f.py_func.__name__: len(f.signatures) for f in (model.plastic_force, model.contact_forces,
+    model.accelerations, model.sampled_contact_terms, drive.drive_times, drive._add_resonant_burst)}
+simulate(load_scene("paper-6", {"duration": 2e-6}))
+first = compiled()
+@njit
+def plastic_contact(d, plastic):  # the contact law for a set with plasticity, as a kernel types it
+    return model.contact_force(model.PLASTICITY, d, 0.0, 1e10, 0.0, 0.32, plastic, np.int64(0), True)
+plastic_contact(1e-9, np.zeros((6, 1)))
+print(json.dumps([first, compiled()]))
+"""
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    done = subprocess.run([sys.executable, "-c", child], env=env, capture_output=True, text=True, check=True)
+    paper, plastic = json.loads(done.stdout.strip().splitlines()[-1])
+    assert paper == {"plastic_force": 0, "contact_forces": 0, "accelerations": 0, "sampled_contact_terms": 0,
+                     "drive_times": 1, "_add_resonant_burst": 1}  # fmt: skip
+    assert plastic["plastic_force"] >= 1
