@@ -188,7 +188,7 @@ def _grid_outputs(effects, y, first, h_out, schedule, chain, force, horn_u, horn
     the peaks; the integration itself moves its own history at every accepted step).
     """
     n = force.shape[1] - 1
-    drive_steps(schedule, h_out, first, y.shape[0], horn_u, horn_v)  # = drive_at(k h_out), vectorised
+    drive_steps(schedule, h_out, first, y.shape[0], horn_u, horn_v)  # = drive_at(k h_out), in one call
     sampled_forces(effects.code, y[:, :n], y[:, n:], horn_u, horn_v, chain, force)
 
 
