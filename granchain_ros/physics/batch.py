@@ -146,8 +146,10 @@ def batch_kernel(effects: int) -> Callable:
     def run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,  # noqa: ANN001, ANN202
             plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
         for s in prange(spheres.shape[0]):
-            _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled,
-                       rates, u, v, a, known, plastic, holder, out_horn, out_first, out_last, out_overlap)  # fmt: skip
+            # np.int64: a parfor's index is typed unsigned inside its gufunc, which compiled `_one_scene` twice.
+            _one_scene(effects, np.int64(s), spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules,
+                       sampled, rates, u, v, a, known, plastic, holder, out_horn, out_first, out_last,
+                       out_overlap)  # fmt: skip
 
     return run
 
