@@ -8,6 +8,8 @@ because rclpy's time source listens there: each rig remaps it to its own (`RIG_R
 
 from __future__ import annotations
 
+import contextlib
+import faulthandler
 import os
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -541,6 +543,10 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
 
     global _ONE_NODE_PROCESS, _STOPPING_ON_A_SIGNAL
     set_environment_defaults()  # DDS on loopback unless the user says otherwise
+    # A node that dies on a fatal signal (a crash in native code: rcl, DDS, a compiled kernel) prints its threads'
+    # Python stacks before it goes, so the launcher's log says where; SIGINT and SIGTERM are not affected.
+    with contextlib.suppress(OSError, ValueError, AttributeError, RuntimeError):  # a stderr without a descriptor
+        faulthandler.enable()
     _interrupt_by_raising()
     try:
         init_ros(args)
