@@ -132,15 +132,14 @@ def horn_yield(method: str, setting: float) -> dict:
 def residual_overlaps(scene: Scene, r) -> np.ndarray:  # noqa: ANN001
     """delta_p [m] of the N+1 contacts at the end of a run, from its output (analysis.energy's sampled history)."""
     from ..physics.contact import RESIDUAL_OVERLAP
-    from ..physics.model import EffectSet, sampled_contact_terms
+    from ..physics.model import EffectSet, sampled_forces
 
-    c = chain_constants(scene)
-    chain = c.arrays()
+    chain = chain_constants(scene).arrays()
     count, n = r.u.shape
-    sampled_contact_terms(EffectSet.of(scene).code, np.ascontiguousarray(r.u), np.ascontiguousarray(r.v),
-                          np.ascontiguousarray(r.horn_u), np.ascontiguousarray(r.horn_v), chain,
-                          np.empty((count, n + 1)), np.empty((count, n + 1)), np.empty(count),
-                          np.empty(count))  # fmt: skip
+    sampled_forces(EffectSet.of(scene).code, np.ascontiguousarray(r.u), np.ascontiguousarray(r.v),
+                   np.ascontiguousarray(r.horn_u), np.ascontiguousarray(r.horn_v), chain,
+                   np.empty((count, n + 1)))  # fmt: skip
+    # (The forces move the history sample by sample; only the history is kept.)
     return chain.plastic[RESIDUAL_OVERLAP].copy()
 
 
