@@ -5,10 +5,18 @@ Each scene keeps its own chain length, time step, duration, output decimation, s
 overlaps, damping, plastic constants and history, holder and drive (the closed form of
 `drive.drive_steps`, evaluated inside, a chunk of steps at a time, as the single-scene kernel does; or a
 measured drive's samples, `measured.sampled_steps`, the same numbers `simulate` feeds its chain with).
-Scenes are grouped by effect set, and each group runs in one call of a kernel compiled for that set (the
-model's functions specialised to it, as for the single-scene kernels), with `prange` over its scenes: in
-parallel when numba has more than one thread. The numbers are bit for bit those of `simulate` (same steps,
-same tip).
+Scenes are grouped by effect set, and each group runs in a kernel compiled for that set (the model's
+functions specialised to it, as for the single-scene kernels).
+
+Scenes in SIMD lanes. Within a set the scenes, in order of sphere count, are cut into groups of at most
+LANES neighbours, and one core advances a group's scenes side by side: the state is laid out with the
+scene index innermost (element b * w + lane of block b), and each step is four passes over all the lanes
+(positions, contact forces, accelerations and velocities), each one loop that LLVM vectorises (8 doubles
+a vector with AVX-512, 4 with AVX2). Shorter chains are padded with massless spheres that stay at exactly 0,
+a scene that ends sooner is written back and masked, and each lane's drive is evaluated in turn (scalar).
+The operations are those of `verlet_steps` on the same numbers, so every scene is bit for bit what
+`simulate` computes (same steps, same tip), whatever its neighbours do, a diverging one included. The
+groups run on numba's thread count of threads.
 
 State in, state out: a scene may start from a given `BatchState` (displacements, velocities,
 accelerations, plastic history, at an output sample's step) instead of from rest, and every output
@@ -23,18 +31,19 @@ interior contacts, which the three channels cannot give).
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cache
 from typing import Callable
 
 import numpy as np
-from numba import njit, prange
+from numba import get_num_threads, njit
 
 from .contact import MAX_OVERLAP, PLASTIC_ROWS, KernelChain, chain_constants
 from .drive import SCHEDULE_COLUMNS, drive_at, drive_steps
 from .measured import sampled_at, sampled_steps
-from .methods.verlet import CHUNK_STEPS, verlet_steps
-from .model import EffectSet, accelerations, contact_forces
+from .methods.verlet import CHUNK_STEPS
+from .model import EffectSet, accelerations, contact_force, contact_forces, holder_force
 from .scene import Scene
 from .solver import Solver
 
@@ -66,6 +75,64 @@ class BatchOutput:
     peak_overlap: np.ndarray | None = None  # (N+1,) each contact's largest overlap [m] at the output samples above
 
 
+#: The most scenes one core advances side by side (the lanes of one group). 16 doubles are two AVX-512
+#: registers or four AVX2 ones; `granchain bench sweep` measured 8, 16 and 32 (docs/benchmarks.md).
+LANES = 16
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _lane_steps(effects, x, p, x_in, p_in, x_left, x_right, p_left, p_right, v, a, f, f_left, f_right, horn_u,  # noqa: ANN001, ANN202
+                horn_v, count, w, k, d0, lam, inv_m, dt, dt_predict, half_dt, half_dt2, plastic, drag, friction,  # noqa: ANN001
+                inverse_slip, members, left, until_record, every, written, spheres, scene_d0, recording, out_horn,  # noqa: ANN001
+                out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
+    """`count` velocity-Verlet steps of w scenes side by side, in place, to the tip in horn_u[:count], horn_v[:count]
+    (one column per lane), writing each lane's output sample after every every[s]-th of its steps (`_record`).
+    The steps are `verlet_steps`' operations on the same numbers, in passes over all the lanes at once
+    (positions, contact forces, accelerations and velocities), each one loop that LLVM vectorises.
+
+    Lane `lane` of block b is element b * w + lane. x, p ((n+2) w): block 0 the tip, block i+1 sphere i's position
+    and predicted velocity, block n+1 the wall (0); v, a (n w); f ((n+1) w) the contact forces, contact j
+    between blocks j and j+1; k, d0, lam and the plastic columns per contact, the others per sphere. x_in,
+    x_left, ... are the views of x, p and f that the passes read, made once by the caller (so is this call, once
+    per chunk: with every argument's reference count, a call cost ~0.4 us, 5 ns a sphere-step when it was made
+    once per output sample). A lane with left[lane] == 0 is done: it steps on, masked, and records nothing. A
+    scene of fewer than n spheres is padded with spheres of no mass, stiffness or step (inv_m = dt = k = 0): they
+    stay at exactly 0, so its last contact meets them as it meets the wall, bit for bit.
+    """
+    ns, nc = v.shape[0], f.shape[0]
+    i = np.int64(0)
+    while i < count:
+        m = count - i
+        for lane in range(w):
+            if left[lane] > 0:
+                m = min(m, until_record[lane])
+        for step in range(i, i + m):
+            for lane in range(w):
+                x[lane] = horn_u[step, lane]
+                p[lane] = horn_v[step, lane]
+            for b in range(ns):
+                x_in[b] = x_in[b] + (dt[b] * v[b] + half_dt2[b] * a[b])
+                p_in[b] = v[b] + dt_predict[b] * a[b]
+            for j in range(nc):
+                f[j] = contact_force(effects, x_left[j] - x_right[j], p_left[j] - p_right[j], k[j], d0[j], lam[j],
+                                     plastic, j, True)  # fmt: skip
+            for b in range(ns):
+                holder_b = holder_force(effects, p_in[b], drag[b], friction[b], inverse_slip[b])
+                a_new = (f_left[b] - f_right[b] - holder_b) * inv_m[b]
+                v[b] += half_dt[b] * (a[b] + a_new)
+                a[b] = a_new
+        i += m
+        for lane in range(w):
+            if left[lane] > 0:
+                until_record[lane] -= m
+                if until_record[lane] == 0:
+                    s = members[lane]
+                    until_record[lane] = every[s]
+                    _record(s, lane, w, spheres[s], i - 1, written[lane], x, v, horn_u, horn_v, scene_d0, recording,
+                            out_horn, out_first, out_last, out_overlap)  # fmt: skip
+                    written[lane] += 1
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _overlaps(u, horn_u, d0, n, peak):  # noqa: ANN001, ANN202
     """peak[j] = max(peak[j], overlap of contact j) for the state u with the tip at horn_u (horn contact first, as
@@ -79,51 +146,97 @@ def _overlaps(u, horn_u, d0, n, peak):  # noqa: ANN001, ANN202
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _one_scene(effects, s, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u0,  # noqa: ANN001, ANN202
-               v0, a0, known, plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
-    """Scene s alone: from its state at step first[s] to step steps[s]; the state arrays move in place; row s of
-    `out_overlap` (when it has columns) gets each contact's largest overlap at the samples written."""
+def _start_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, schedules, sampled, rates, u0, v0, a0, known,  # noqa: ANN001, ANN202
+                 plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
+    """Scene s at its first step, in place on its rows: the contact forces (they move the plastic history), the
+    accelerations unless the state brings its own, the first output sample and the contacts' overlaps there."""
     n = spheres[s]
     u, v, a, force = u0[s, :n], v0[s, :n], a0[s, :n], np.zeros(n + 1)
-    horn_u, horn_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
-    ks, d0s, lam_s, inv_m_s, h, h_predict = k[s, : n + 1], d0[s, : n + 1], lam[s], inv_m[s], dt[s], predict[s]
-    plastic_s, holder_s = plastic[s, :, : n + 1], holder[s]
-    schedule, tables, rate = schedules[s], sampled[s], rates[s]
-    t0 = first[s] * h
+    rate, tables = rates[s], sampled[s]
+    t0 = first[s] * dt[s]
     if rate > 0.0:
         hu, hv = sampled_at(t0 * rate, tables[0], tables[1], tables[2], 0, 1.0 / rate)
     else:
-        hu, hv = drive_at(t0, schedule)
-    chain = KernelChain(ks, d0s, lam_s, inv_m_s, plastic_s, holder_s)
-    contact_forces(effects, u, v, a, hu, hv, chain, 0.0, force, True)  # the forces at the first step
+        hu, hv = drive_at(t0, schedules[s])
+    chain = KernelChain(k[s, : n + 1], d0[s, : n + 1], lam[s], inv_m[s], plastic[s, :, : n + 1], holder[s])
+    contact_forces(effects, u, v, a, hu, hv, chain, 0.0, force, True)
     if not known[s]:  # a state that brings its accelerations keeps them
         accelerations(effects, force, v, chain, a)
     out_horn[s, 0], out_first[s, 0], out_last[s, 0] = hv, v[0], v[n - 1]
     peak = out_overlap[s, : n + 1] if out_overlap.shape[1] > 0 else out_overlap[s, :0]
-    peak[:] = -np.inf
-    _overlaps(u, hu, d0s, n, peak)
-    written = 1
-    until_record = every[s]
-    done = first[s]
-    while done < steps[s]:
-        count = min(CHUNK_STEPS, steps[s] - done)
-        if rate > 0.0:
-            sampled_steps(tables[0], tables[1], tables[2], 0, rate, h, done + 1, count, horn_u, horn_v)
-        else:
-            drive_steps(schedule, h, done + 1, count, horn_u, horn_v)
-        i = np.int64(0)  # not a literal 0, which would compile `verlet_steps` a second time for it
-        while i < count:
-            m = min(until_record, count - i)
-            verlet_steps(effects, u, v, a, force, horn_u, horn_v, i, i + m, ks, d0s, lam_s, inv_m_s, h, h_predict,
-                         plastic_s, holder_s)  # fmt: skip
-            i += m
-            until_record -= m
-            if until_record == 0:
-                until_record = every[s]
-                out_horn[s, written], out_first[s, written], out_last[s, written] = horn_v[i - 1], v[0], v[n - 1]
-                _overlaps(u, horn_u[i - 1], d0s, n, peak)
-                written += 1
-        done += count
+    for j in range(peak.shape[0]):
+        peak[j] = -np.inf
+    _overlaps(u, hu, d0[s], n, peak)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _lane_tip(s, lane, done, count, dt, schedules, sampled, rates, tip_u, tip_v, horn_u, horn_v):  # noqa: ANN001, ANN202
+    """Column `lane` of the tip buffers: scene s's tip at its steps done+1 .. done+count (model or measured drive)."""
+    rate, tables = rates[s], sampled[s]
+    if rate > 0.0:
+        sampled_steps(tables[0], tables[1], tables[2], 0, rate, dt[s], done + 1, count, tip_u, tip_v)
+    else:
+        drive_steps(schedules[s], dt[s], done + 1, count, tip_u, tip_v)
+    for i in range(count):
+        horn_u[i, lane] = tip_u[i]
+        horn_v[i, lane] = tip_v[i]
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _pack_lanes(members, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, u0, v0, a0, plastic, holder):  # noqa: ANN001, ANN202
+    """The lanes' arrays of the scenes `members` (started: `_start_scene`), in `_lane_steps`' layout, with each
+    lane's steps left, its step and its steps to the next output sample. Effect-free: compiled once."""
+    w = members.shape[0]
+    n = 0
+    for lane in range(w):
+        n = max(n, spheres[members[lane]])
+    ns, nc = n * w, (n + 1) * w
+    x, p, v, a, f = np.zeros((n + 2) * w), np.zeros((n + 2) * w), np.zeros(ns), np.zeros(ns), np.zeros(nc)
+    kl, d0l, laml, plastic_l = np.zeros(nc), np.zeros(nc), np.zeros(nc), np.zeros((plastic.shape[1], nc))
+    inv_ml, dtl, predict_l, half_dt, half_dt2 = np.zeros(ns), np.zeros(ns), np.zeros(ns), np.zeros(ns), np.zeros(ns)
+    drag, friction, inverse_slip = np.zeros(ns), np.zeros(ns), np.ones(ns)
+    left, done, until_record = np.empty(w, np.int64), np.empty(w, np.int64), np.empty(w, np.int64)
+    for lane in range(w):
+        s = members[lane]
+        h = dt[s]
+        for i in range(spheres[s]):
+            b = i * w + lane
+            x[b + w], v[b], a[b] = u0[s, i], v0[s, i], a0[s, i]
+            inv_ml[b], dtl[b], predict_l[b], half_dt[b], half_dt2[b] = inv_m[s], h, predict[s], 0.5 * h, 0.5 * h * h
+            drag[b], friction[b], inverse_slip[b] = holder[s, 0], holder[s, 1], 1.0 / holder[s, 2]
+        for j in range(spheres[s] + 1):
+            kl[j * w + lane], d0l[j * w + lane], laml[j * w + lane] = k[s, j], d0[s, j], lam[s]
+            for r in range(plastic.shape[1]):  # loops, not slice assignments: each of those compiled a shape check
+                plastic_l[r, j * w + lane] = plastic[s, r, j]
+        left[lane], done[lane], until_record[lane] = steps[s] - first[s], first[s], every[s]
+    return (x, p, v, a, f, kl, d0l, laml, plastic_l, inv_ml, dtl, predict_l, half_dt, half_dt2, drag, friction,
+            inverse_slip, left, done, until_record)  # fmt: skip
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _unpack_lane(s, lane, w, spheres, x, v, a, plastic_l, u0, v0, a0, plastic, horn_u, horn_v):  # noqa: ANN001, ANN202
+    """A lane that is done: its state back to scene s's rows, its tip held at 0 from now on (masked)."""
+    for i in range(spheres[s]):
+        u0[s, i], v0[s, i], a0[s, i] = x[(i + 1) * w + lane], v[i * w + lane], a[i * w + lane]
+    for j in range(spheres[s] + 1):
+        for r in range(plastic.shape[1]):
+            plastic[s, r, j] = plastic_l[r, j * w + lane]
+    for i in range(horn_u.shape[0]):
+        horn_u[i, lane] = 0.0
+        horn_v[i, lane] = 0.0
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _record(s, lane, w, n, step, sample, x, v, horn_u, horn_v, d0, recording, out_horn, out_first, out_last,  # noqa: ANN001, ANN202
+            out_overlap):  # noqa: ANN001  # fmt: skip
+    """Output sample `sample` of scene s (lane `lane`, n spheres) after the buffers' step `step`; with `recording`, its
+    contacts' largest overlaps so far (`_overlaps`' operations)."""
+    out_horn[s, sample], out_first[s, sample], out_last[s, sample] = horn_v[step, lane], v[lane], v[(n - 1) * w + lane]
+    if recording:  # indexed in place: a view of the row would cost two reference counts a sample
+        out_overlap[s, 0] = max(out_overlap[s, 0], d0[s, 0] + horn_u[step, lane] - x[w + lane])
+        for j in range(1, n):
+            out_overlap[s, j] = max(out_overlap[s, j], d0[s, j] + x[j * w + lane] - x[(j + 1) * w + lane])
+        out_overlap[s, n] = max(out_overlap[s, n], d0[s, n] + x[n * w + lane])
 
 
 @cache
@@ -140,18 +253,82 @@ def batch_kernel(effects: int) -> Callable:
     (velocity, slope, displacement: `SampledDrive.tables`) are sampled[s] (S, 3, Lmax, padded) at rates[s]
     [Hz]; holder (S, 3) each scene's `KernelChain.holder`. out_overlap (S, Nmax+1) receives each contact's largest
     overlap [m] at the samples written (padding columns untouched); give it (S, 0) to record none.
+
+    The scenes, in order of sphere count, are cut into groups of neighbours (`lane_groups`); each group's scenes
+    advance side by side in one call of the compiled group function, the groups on a pool of numba's thread
+    count of Python threads (the function releases the GIL). A `prange` over the groups did the same, but its
+    gufunc cost 6 s more to compile.
     """
 
-    @njit(cache=True, nogil=True, parallel=True, error_model="numpy")
-    def run(spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates, u, v, a, known,  # noqa: ANN001, ANN202
-            plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
-        for s in prange(spheres.shape[0]):
-            # np.int64: a parfor's index is typed unsigned inside its gufunc, which compiled `_one_scene` twice.
-            _one_scene(effects, np.int64(s), spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules,
-                       sampled, rates, u, v, a, known, plastic, holder, out_horn, out_first, out_last,
-                       out_overlap)  # fmt: skip
+    @njit(cache=True, nogil=True, error_model="numpy")
+    def group_run(members, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, schedules, sampled, rates,  # noqa: ANN001, ANN202, C901
+                  u0, v0, a0, known, plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
+        """The scenes `members` side by side (`_lane_steps`), each from its state at step first[s] to step steps[s];
+        their state rows move in place. A scene that is done sooner is written back then and runs on masked (its
+        tip held at 0, nothing recorded) until the group is done. Only the start and the steps depend on the effect
+        set; the packing, the tip and the unpacking are compiled once for all sets."""
+        w = members.shape[0]
+        for lane in range(w):
+            _start_scene(effects, members[lane], spheres, k, d0, lam, inv_m, dt, first, schedules, sampled, rates, u0,
+                         v0, a0, known, plastic, holder, out_horn, out_first, out_last, out_overlap)  # fmt: skip
+        (x, p, v, a, f, kl, d0l, laml, plastic_l, inv_ml, dtl, predict_l, half_dt, half_dt2, drag, friction,
+         inverse_slip, left, done, until_record) = _pack_lanes(members, spheres, k, d0, lam, inv_m, dt, predict, first,
+                                                               steps, every, u0, v0, a0, plastic, holder)  # fmt: skip
+        ns, nc = v.shape[0], f.shape[0]
+        x_in, p_in, f_left, f_right = x[w : w + ns], p[w : w + ns], f[:ns], f[w : w + ns]
+        x_left, x_right, p_left, p_right = x[:nc], x[w : w + nc], p[:nc], p[w : w + nc]
+        horn_u, horn_v = np.zeros((CHUNK_STEPS, w)), np.zeros((CHUNK_STEPS, w))
+        tip_u, tip_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
+        written = np.ones(w, np.int64)
+        recording = out_overlap.shape[1] > 0
+        active = 0
+        for lane in range(w):
+            if left[lane] > 0:
+                active += 1
+        while active > 0:
+            count = np.int64(CHUNK_STEPS)  # not the literal: it would type `_lane_steps` and `_lane_tip` a second time
+            for lane in range(w):
+                if left[lane] > 0:
+                    count = min(count, left[lane])
+            for lane in range(w):
+                if left[lane] > 0:
+                    _lane_tip(members[lane], lane, done[lane], count, dt, schedules, sampled, rates, tip_u, tip_v,
+                              horn_u, horn_v)  # fmt: skip
+            _lane_steps(effects, x, p, x_in, p_in, x_left, x_right, p_left, p_right, v, a, f, f_left, f_right, horn_u,
+                        horn_v, count, w, kl, d0l, laml, inv_ml, dtl, predict_l, half_dt, half_dt2, plastic_l, drag,
+                        friction, inverse_slip, members, left, until_record, every, written, spheres, d0, recording,
+                        out_horn, out_first, out_last, out_overlap)  # fmt: skip
+            for lane in range(w):
+                if left[lane] > 0:
+                    left[lane] -= count
+                    done[lane] += count
+                    if left[lane] == 0:
+                        active -= 1
+                        _unpack_lane(members[lane], lane, w, spheres, x, v, a, plastic_l, u0, v0, a0, plastic, horn_u,
+                                     horn_v)  # fmt: skip
+
+    def run(spheres: np.ndarray, *arrays: np.ndarray) -> None:
+        threads = get_num_threads()
+        order, bounds = lane_groups(spheres, threads)
+        groups = [order[lo:hi] for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)]
+        if threads == 1 or len(groups) == 1:
+            for members in groups:
+                group_run(members, spheres, *arrays)
+            return
+        with ThreadPoolExecutor(min(threads, len(groups))) as pool:  # the kernel releases the GIL (nogil)
+            for done in [pool.submit(group_run, members, spheres, *arrays) for members in groups]:
+                done.result()
 
     return run
+
+
+def lane_groups(spheres: np.ndarray, threads: int) -> tuple[np.ndarray, np.ndarray]:
+    """The scenes in order of sphere count (`order`) cut into groups of neighbours, group g being order[bounds[g]:
+    bounds[g+1]]: at most LANES scenes each, and at least one group per thread while there are scenes for it."""
+    count = len(spheres)
+    groups = max(-(-count // LANES), min(count, threads))
+    bounds = np.arange(groups + 1, dtype=np.int64) * count // groups
+    return np.argsort(spheres, kind="stable").astype(np.int64), bounds
 
 
 def simulate_batch(

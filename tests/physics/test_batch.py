@@ -71,3 +71,50 @@ def test_each_contacts_largest_overlap_is_that_of_a_full_simulate_at_the_output_
         assert out.peak_overlap.shape == (scene.spheres + 1,)
         np.testing.assert_array_equal(out.peak_overlap, overlaps.max(axis=0))
         assert (out.peak_overlap[1:-1] > d0[1:-1]).all()  # the interior contacts squeezed past their static overlap
+
+
+def test_scenes_side_by_side_equal_simulate_lane_by_lane_and_one_that_overflows_leaves_the_others_alone():
+    """On one thread the batch is one group of lanes: chains of 10, 3 and 6 spheres (the shorter ones padded with
+    massless spheres), three durations, two time steps, two output decimations, every effect on; a fourth lane
+    starts from displacements whose contact forces overflow. Each finite lane equals `simulate` bit for bit, ends
+    in its own last state and keeps its contacts' largest overlaps; the overflowing lane is reported as not
+    finite."""
+    import numba
+
+    from granchain_ros.physics.contact import chain_constants
+
+    def scene(name: str, duration: float, **more: float) -> object:
+        return load_scene(name, {"effects": ALL_SET, "horn.q_factor": None, "holder.drag": 0.01, "duration": duration,
+                                 "horn.drive.amplitude": 2.4e-6, **more})  # fmt: skip
+
+    scenes = [scene("paper-10", 20e-6), scene("paper-3", 8e-6, **{"output.every": 5}),
+              scene("paper-6", 14e-6, **{"solver.dt": 2e-9}), scene("paper-6", 20e-6)]  # fmt: skip
+    states = [None, None, None, BatchState(np.tile([1e305, -1e305], 3), np.zeros(6), None, None, 0)]
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        outs = simulate_batch(scenes, states=states)
+    finally:
+        numba.set_num_threads(threads)
+    for scene, out in zip(scenes[:3], outs[:3], strict=True):
+        r = simulate(scene)
+        assert out.finite and out.state.step == scene.time_grid().steps
+        for got, want in ((out.output, r.output), (out.first_v, r.v[:, 0]), (out.horn_v, r.horn_v), (out.t, r.t),
+                          (out.state.u, r.u[-1]), (out.state.v, r.v[-1])):  # fmt: skip
+            np.testing.assert_array_equal(got, want)
+        d0 = chain_constants(scene).static_overlap
+        overlaps = np.column_stack([d0[0] + r.horn_u - r.u[:, 0], d0[None, 1:-1] + r.u[:, :-1] - r.u[:, 1:],
+                                    d0[-1] + r.u[:, -1]])  # fmt: skip
+        np.testing.assert_array_equal(out.peak_overlap, overlaps.max(axis=0))
+    assert (outs[0].state.plastic_history[2] > 0).any()  # the 10-sphere chain's contacts yielded: history moved
+    assert not outs[3].finite
+
+
+def test_lane_groups_cut_the_scenes_in_order_of_sphere_count_at_most_lanes_each_and_one_per_thread():
+    from granchain_ros.physics.batch import LANES, lane_groups
+
+    order, bounds = lane_groups(np.array([10, 3, 6, 6]), threads=1)
+    assert order.tolist() == [1, 2, 3, 0] and bounds.tolist() == [0, 4]  # one group, shortest chains first
+    assert lane_groups(np.array([10, 3, 6, 6]), threads=2)[1].tolist() == [0, 2, 4]  # a group per thread
+    assert LANES == 16 and lane_groups(np.full(40, 6), threads=1)[1].tolist() == [0, 13, 26, 40]  # <= 16 each
+    assert lane_groups(np.array([6]), threads=2)[1].tolist() == [0, 1]  # never an empty group

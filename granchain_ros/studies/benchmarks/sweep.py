@@ -5,15 +5,32 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+from numba import njit
 
 from ...physics import load_scene, simulate
+from ...physics.batch import LANES
 from ...physics.contact import chain_constants
+from ...physics.drive import drive_steps
+from ...physics.methods.verlet import CHUNK_STEPS
 from ...physics.scene import Scene
 from .common import Emit, ratio_of, reference_loop, timed_rounds
 
 #: Batch against one scene at a time per core, and the batch kernel against the plain loop (issue 16's goals).
 BATCH_GOAL = 5.0
 BATCH_PLAIN_GOAL = 1.3
+#: The lanes' integration against one scene at a time, per core, on paper-6-sized scenes (issue 28's goal).
+LANES_GOAL = 3.0
+
+
+def vector_doubles() -> tuple[int, str]:
+    """Doubles in one vector register of this CPU, with the instruction set's name (LLVM's view of the host)."""
+    import llvmlite.binding as llvm
+
+    features = llvm.get_host_cpu_features()
+    for name, width in (("avx512f", 8), ("avx2", 4), ("avx", 4), ("sse2", 2)):
+        if features.get(name, False):
+            return width, name.upper()
+    return 1, "no SIMD"
 
 
 def _plain_loop(scenes: list[Scene]) -> Callable[[], None]:
@@ -100,8 +117,74 @@ def sweep_throughput(
         f"(the drive evaluated inside), the plain loop on the same scenes {parts['plain'].min() * per:.2f} "
         f"(tip arrays made beforehand): {ratio[0]:.2f}x ({ratio[1]:.2f}-{ratio[2]:.2f}; goal <= {BATCH_PLAIN_GOAL:g})"
     )
+    lanes = _equal_scenes(scene_name, count, duration, repeats)
+    width, isa = vector_doubles()
+    emit(f"- lanes: up to {LANES} scenes side by side per core ({llvm_cpu()}: {isa}, {width} doubles a vector); "
+         f"{count} {scene_name} scenes that differ only in tip amplitude, {duration * 1e6:.0f} us, integration "
+         f"alone, 1 thread: {lanes['lanes'].min() * per_equal(lanes):.2f} ns per sphere-step in lanes, "
+         f"{lanes['alone'].min() * per_equal(lanes):.2f} by `simulate` one at a time: {lanes['ratio'][0]:.2f}x "
+         f"({lanes['ratio'][1]:.2f}-{lanes['ratio'][2]:.2f}; goal >= {LANES_GOAL:g}); the drive, evaluated for "
+         f"each lane in turn, {lanes['drive'] * 1e9:.2f} ns per sphere-step of it")  # fmt: skip
+    rows["lanes_over_alone"] = lanes["ratio"]
     emit(f"- the metrics alone: {parts['metrics'].min() / count * 1e3:.2f} ms per scene, "
          f"{parts['metrics'].min() / times[base].min() * 100:.0f}% of one at a time (goal for the batch, 1 thread: "
          f">= {BATCH_GOAL:g}x one at a time)")  # fmt: skip
     rows["batch_over_plain"] = ratio
     return rows
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _drive_only(schedule, dt, steps):  # noqa: ANN001, ANN202
+    """The tip at every step 1..steps, CHUNK_STEPS at a time, as the batch kernel fills its lanes' buffers."""
+    x, v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
+    done = 0
+    while done < steps:
+        count = min(CHUNK_STEPS, steps - done)
+        drive_steps(schedule, dt, done + 1, count, x, v)
+        done += count
+    return x[0]
+
+
+def llvm_cpu() -> str:
+    """LLVM's name for this CPU (the target numba compiles for)."""
+    import llvmlite.binding as llvm
+
+    return llvm.get_host_cpu_name()
+
+
+def per_equal(lanes: dict) -> float:
+    """ns per sphere-step for the times of `_equal_scenes`."""
+    return 1e9 / lanes["sphere_steps"]
+
+
+def _equal_scenes(scene_name: str, count: int, duration: float, repeats: int) -> dict:
+    """`count` scenes of `scene_name` that differ only in tip amplitude: the batch kernel's integration with all
+    of them in one group of lanes against `simulate` one scene at a time (its Verlet kernel, fused, one scene a
+    call), 1 thread, timed in turn; and the drive alone (`drive_steps` for every scene's steps)."""
+    import numba
+
+    from ...physics.batch import simulate_batch
+
+    scenes = [load_scene(scene_name, {"duration": duration, "horn.drive.amplitude": float(a)})
+              for a in np.geomspace(0.3e-6, 2.0e-6, count)]  # fmt: skip
+    threads = numba.config.NUMBA_NUM_THREADS
+
+    def lanes() -> None:
+        simulate_batch(scenes)
+
+    def alone() -> None:
+        for scene in scenes:
+            simulate(scene)
+
+    def drive() -> None:
+        for scene in scenes:
+            _drive_only(scene.drive_schedule(), scene.time_grid().dt, scene.time_grid().steps)
+
+    numba.set_num_threads(1)
+    try:
+        times = timed_rounds({"lanes": lanes, "alone": alone, "drive": drive}, repeats)
+    finally:
+        numba.set_num_threads(threads)
+    sphere_steps = sum(s.time_grid().steps * s.spheres for s in scenes)
+    return {"lanes": times["lanes"], "alone": times["alone"], "ratio": ratio_of(times, "alone", "lanes"),
+            "drive": float(times["drive"].min()) / sphere_steps, "sphere_steps": sphere_steps}  # fmt: skip
