@@ -10,13 +10,14 @@ functions specialised to it, as for the single-scene kernels).
 
 Scenes in SIMD lanes. Within a set the scenes, in order of sphere count, are cut into groups of at most
 LANES neighbours, and one core advances a group's scenes side by side: the state is laid out with the
-scene index innermost (element b * w + lane of block b), and each step is four passes over all the lanes
-(positions, contact forces, accelerations and velocities), each one loop that LLVM vectorises (8 doubles
-a vector with AVX-512, 4 with AVX2). Shorter chains are padded with massless spheres that stay at exactly 0,
-a scene that ends sooner is written back and masked, and each lane's drive is evaluated in turn (scalar).
-The operations are those of `verlet_steps` on the same numbers, so every scene is bit for bit what
-`simulate` computes (same steps, same tip), whatever its neighbours do, a diverging one included. The
-groups run on numba's thread count of threads.
+scene index innermost (element b * w + lane of block b), and each step is three passes over all the lanes
+(positions and predicted velocities; contact forces; accelerations and velocities), each one loop that
+LLVM vectorises (8 doubles a vector with AVX-512, 4 with AVX2). Shorter chains are padded with massless
+spheres that stay at exactly 0, a scene that ends sooner is written back and masked, each lane's drive is
+evaluated in turn (scalar), and the start is one step of length 0 (the forces and accelerations of the
+state). The operations are those of `verlet_steps`, `contact_forces` and `accelerations` on the same
+numbers, so every scene is bit for bit what `simulate` computes (same steps, same tip), whatever its
+neighbours do, a diverging one included. The groups run on numba's thread count of threads.
 
 State in, state out: a scene may start from a given `BatchState` (displacements, velocities,
 accelerations, plastic history, at an output sample's step) instead of from rest, and every output
@@ -39,11 +40,11 @@ from typing import Callable
 import numpy as np
 from numba import get_num_threads, njit
 
-from .contact import MAX_OVERLAP, PLASTIC_ROWS, KernelChain, chain_constants
-from .drive import SCHEDULE_COLUMNS, drive_at, drive_steps
-from .measured import sampled_at, sampled_steps
+from .contact import MAX_OVERLAP, PLASTIC_ROWS, chain_constants
+from .drive import SCHEDULE_COLUMNS, drive_steps
+from .measured import sampled_steps
 from .methods.verlet import CHUNK_STEPS
-from .model import EffectSet, accelerations, contact_force, contact_forces, holder_force
+from .model import EffectSet, contact_force, holder_force
 from .scene import Scene
 from .solver import Solver
 
@@ -83,12 +84,14 @@ LANES = 16
 @njit(cache=True, nogil=True, error_model="numpy")
 def _lane_steps(effects, x, p, x_in, p_in, x_left, x_right, p_left, p_right, v, a, f, f_left, f_right, horn_u,  # noqa: ANN001, ANN202
                 horn_v, count, w, k, d0, lam, inv_m, dt, dt_predict, half_dt, half_dt2, plastic, drag, friction,  # noqa: ANN001
-                inverse_slip, members, left, until_record, every, written, spheres, scene_d0, recording, out_horn,  # noqa: ANN001
-                out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
+                inverse_slip, members, left, until_record, every, written, spheres, recording, peak, out_horn,  # noqa: ANN001
+                out_first, out_last):  # noqa: ANN001  # fmt: skip
     """`count` velocity-Verlet steps of w scenes side by side, in place, to the tip in horn_u[:count], horn_v[:count]
-    (one column per lane), writing each lane's output sample after every every[s]-th of its steps (`_record`).
+    (one column per lane), writing each lane's output sample after every every[s]-th of its steps, and with
+    `recording` each contact's largest overlap at the samples into `peak` (the contacts' layout).
     The steps are `verlet_steps`' operations on the same numbers, in passes over all the lanes at once
-    (positions, contact forces, accelerations and velocities), each one loop that LLVM vectorises.
+    (positions and predicted velocities; contact forces; accelerations and velocities), each one loop that LLVM
+    vectorises.
 
     Lane `lane` of block b is element b * w + lane. x, p ((n+2) w): block 0 the tip, block i+1 sphere i's position
     and predicted velocity, block n+1 the wall (0); v, a (n w); f ((n+1) w) the contact forces, contact j
@@ -122,51 +125,26 @@ def _lane_steps(effects, x, p, x_in, p_in, x_left, x_right, p_left, p_right, v, 
                 v[b] += half_dt[b] * (a[b] + a_new)
                 a[b] = a_new
         i += m
+        together = True  # every lane still running is at an output sample (the common case)
         for lane in range(w):
             if left[lane] > 0:
                 until_record[lane] -= m
-                if until_record[lane] == 0:
-                    s = members[lane]
-                    until_record[lane] = every[s]
-                    _record(s, lane, w, spheres[s], i - 1, written[lane], x, v, horn_u, horn_v, scene_d0, recording,
-                            out_horn, out_first, out_last, out_overlap)  # fmt: skip
-                    written[lane] += 1
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _overlaps(u, horn_u, d0, n, peak):  # noqa: ANN001, ANN202
-    """peak[j] = max(peak[j], overlap of contact j) for the state u with the tip at horn_u (horn contact first, as
-    `simulate.full_contacts` reads them: d0 + left - right displacement). An empty `peak` records nothing."""
-    if peak.shape[0] == 0:
-        return
-    peak[0] = max(peak[0], d0[0] + horn_u - u[0])
-    for j in range(1, n):
-        peak[j] = max(peak[j], d0[j] + u[j - 1] - u[j])
-    peak[n] = max(peak[n], d0[n] + u[n - 1])
-
-
-@njit(cache=True, nogil=True, error_model="numpy")
-def _start_scene(effects, s, spheres, k, d0, lam, inv_m, dt, first, schedules, sampled, rates, u0, v0, a0, known,  # noqa: ANN001, ANN202
-                 plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
-    """Scene s at its first step, in place on its rows: the contact forces (they move the plastic history), the
-    accelerations unless the state brings its own, the first output sample and the contacts' overlaps there."""
-    n = spheres[s]
-    u, v, a, force = u0[s, :n], v0[s, :n], a0[s, :n], np.zeros(n + 1)
-    rate, tables = rates[s], sampled[s]
-    t0 = first[s] * dt[s]
-    if rate > 0.0:
-        hu, hv = sampled_at(t0 * rate, tables[0], tables[1], tables[2], 0, 1.0 / rate)
-    else:
-        hu, hv = drive_at(t0, schedules[s])
-    chain = KernelChain(k[s, : n + 1], d0[s, : n + 1], lam[s], inv_m[s], plastic[s, :, : n + 1], holder[s])
-    contact_forces(effects, u, v, a, hu, hv, chain, 0.0, force, True)
-    if not known[s]:  # a state that brings its accelerations keeps them
-        accelerations(effects, force, v, chain, a)
-    out_horn[s, 0], out_first[s, 0], out_last[s, 0] = hv, v[0], v[n - 1]
-    peak = out_overlap[s, : n + 1] if out_overlap.shape[1] > 0 else out_overlap[s, :0]
-    for j in range(peak.shape[0]):
-        peak[j] = -np.inf
-    _overlaps(u, hu, d0[s], n, peak)
+                together = together and until_record[lane] == 0
+        if recording and together:  # `_overlaps`' operations, one vectorised pass over every lane (x_right of
+            for j in range(nc):  # the last contact is the wall's 0 or a padding sphere's: d0 + u - 0.0 = d0 + u)
+                peak[j] = max(peak[j], d0[j] + x_left[j] - x_right[j])
+        for lane in range(w):
+            if left[lane] > 0 and until_record[lane] == 0:
+                s = members[lane]
+                until_record[lane] = every[s]
+                sample = written[lane]
+                out_horn[s, sample], out_first[s, sample] = horn_v[i - 1, lane], v[lane]
+                out_last[s, sample] = v[(spheres[s] - 1) * w + lane]
+                written[lane] += 1
+                if recording and not together:  # this lane alone
+                    for j in range(spheres[s] + 1):
+                        b = j * w + lane
+                        peak[b] = max(peak[b], d0[b] + x_left[b] - x_right[b])
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -184,59 +162,53 @@ def _lane_tip(s, lane, done, count, dt, schedules, sampled, rates, tip_u, tip_v,
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def _pack_lanes(members, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, u0, v0, a0, plastic, holder):  # noqa: ANN001, ANN202
-    """The lanes' arrays of the scenes `members` (started: `_start_scene`), in `_lane_steps`' layout, with each
-    lane's steps left, its step and its steps to the next output sample. Effect-free: compiled once."""
+    """The lanes' arrays of the scenes `members`, in `_lane_steps`' layout, as the rows of
+    four arrays (a few allocations to compile, not twenty): blocks (x, p), spheres (v, a, inv_m, dt, dt_predict,
+    dt / 2, dt^2 / 2, drag, friction, 1 / slip velocity), contacts (f, k, d0, lambda, largest overlap), the plastic
+    columns, and counters (steps left, steps done, steps to the next output sample). Effect-free: compiled once."""
     w = members.shape[0]
     n = 0
     for lane in range(w):
         n = max(n, spheres[members[lane]])
     ns, nc = n * w, (n + 1) * w
-    x, p, v, a, f = np.zeros((n + 2) * w), np.zeros((n + 2) * w), np.zeros(ns), np.zeros(ns), np.zeros(nc)
-    kl, d0l, laml, plastic_l = np.zeros(nc), np.zeros(nc), np.zeros(nc), np.zeros((plastic.shape[1], nc))
-    inv_ml, dtl, predict_l, half_dt, half_dt2 = np.zeros(ns), np.zeros(ns), np.zeros(ns), np.zeros(ns), np.zeros(ns)
-    drag, friction, inverse_slip = np.zeros(ns), np.zeros(ns), np.ones(ns)
-    left, done, until_record = np.empty(w, np.int64), np.empty(w, np.int64), np.empty(w, np.int64)
+    blocks, per_sphere, per_contact = np.zeros((2, (n + 2) * w)), np.zeros((10, ns)), np.zeros((5, nc))
+    plastic_l, counters = np.zeros((plastic.shape[1], nc)), np.zeros((3, w), np.int64)
+    for b in range(ns):
+        per_sphere[9, b] = 1.0  # a padding sphere's 1 / slip velocity (it never moves)
+    for j in range(nc):
+        per_contact[4, j] = -np.inf
     for lane in range(w):
         s = members[lane]
         h = dt[s]
         for i in range(spheres[s]):
             b = i * w + lane
-            x[b + w], v[b], a[b] = u0[s, i], v0[s, i], a0[s, i]
-            inv_ml[b], dtl[b], predict_l[b], half_dt[b], half_dt2[b] = inv_m[s], h, predict[s], 0.5 * h, 0.5 * h * h
-            drag[b], friction[b], inverse_slip[b] = holder[s, 0], holder[s, 1], 1.0 / holder[s, 2]
+            blocks[0, b + w], per_sphere[0, b], per_sphere[1, b] = u0[s, i], v0[s, i], a0[s, i]
+            per_sphere[2, b], per_sphere[3, b], per_sphere[4, b] = inv_m[s], h, predict[s]
+            per_sphere[5, b], per_sphere[6, b] = 0.5 * h, 0.5 * h * h
+            per_sphere[7, b], per_sphere[8, b], per_sphere[9, b] = holder[s, 0], holder[s, 1], 1.0 / holder[s, 2]
         for j in range(spheres[s] + 1):
-            kl[j * w + lane], d0l[j * w + lane], laml[j * w + lane] = k[s, j], d0[s, j], lam[s]
+            c = j * w + lane
+            per_contact[1, c], per_contact[2, c], per_contact[3, c] = k[s, j], d0[s, j], lam[s]
             for r in range(plastic.shape[1]):  # loops, not slice assignments: each of those compiled a shape check
-                plastic_l[r, j * w + lane] = plastic[s, r, j]
-        left[lane], done[lane], until_record[lane] = steps[s] - first[s], first[s], every[s]
-    return (x, p, v, a, f, kl, d0l, laml, plastic_l, inv_ml, dtl, predict_l, half_dt, half_dt2, drag, friction,
-            inverse_slip, left, done, until_record)  # fmt: skip
+                plastic_l[r, c] = plastic[s, r, j]
+        counters[0, lane], counters[1, lane], counters[2, lane] = steps[s] - first[s], first[s], every[s]
+    return blocks, per_sphere, per_contact, plastic_l, counters
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _unpack_lane(s, lane, w, spheres, x, v, a, plastic_l, u0, v0, a0, plastic, horn_u, horn_v):  # noqa: ANN001, ANN202
-    """A lane that is done: its state back to scene s's rows, its tip held at 0 from now on (masked)."""
+def _unpack_lane(s, lane, w, spheres, x, v, a, plastic_l, peak, u0, v0, a0, plastic, out_overlap, horn_u, horn_v):  # noqa: ANN001, ANN202
+    """A lane that is done: its state and contacts' largest overlaps back to scene s's rows, its tip held at 0 from
+    now on (masked)."""
     for i in range(spheres[s]):
         u0[s, i], v0[s, i], a0[s, i] = x[(i + 1) * w + lane], v[i * w + lane], a[i * w + lane]
     for j in range(spheres[s] + 1):
         for r in range(plastic.shape[1]):
             plastic[s, r, j] = plastic_l[r, j * w + lane]
+        if out_overlap.shape[1] > 0:
+            out_overlap[s, j] = peak[j * w + lane]
     for i in range(horn_u.shape[0]):
         horn_u[i, lane] = 0.0
         horn_v[i, lane] = 0.0
-
-
-@njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _record(s, lane, w, n, step, sample, x, v, horn_u, horn_v, d0, recording, out_horn, out_first, out_last,  # noqa: ANN001, ANN202
-            out_overlap):  # noqa: ANN001  # fmt: skip
-    """Output sample `sample` of scene s (lane `lane`, n spheres) after the buffers' step `step`; with `recording`, its
-    contacts' largest overlaps so far (`_overlaps`' operations)."""
-    out_horn[s, sample], out_first[s, sample], out_last[s, sample] = horn_v[step, lane], v[lane], v[(n - 1) * w + lane]
-    if recording:  # indexed in place: a view of the row would cost two reference counts a sample
-        out_overlap[s, 0] = max(out_overlap[s, 0], d0[s, 0] + horn_u[step, lane] - x[w + lane])
-        for j in range(1, n):
-            out_overlap[s, j] = max(out_overlap[s, j], d0[s, j] + x[j * w + lane] - x[(j + 1) * w + lane])
-        out_overlap[s, n] = max(out_overlap[s, n], d0[s, n] + x[n * w + lane])
 
 
 @cache
@@ -265,22 +237,41 @@ def batch_kernel(effects: int) -> Callable:
                   u0, v0, a0, known, plastic, holder, out_horn, out_first, out_last, out_overlap):  # noqa: ANN001  # fmt: skip
         """The scenes `members` side by side (`_lane_steps`), each from its state at step first[s] to step steps[s];
         their state rows move in place. A scene that is done sooner is written back then and runs on masked (its
-        tip held at 0, nothing recorded) until the group is done. Only the start and the steps depend on the effect
-        set; the packing, the tip and the unpacking are compiled once for all sets."""
+        tip held at 0, nothing recorded) until the group is done. Only the steps depend on the effect set; the
+        packing, the tip and the unpacking are compiled once for all sets."""
         w = members.shape[0]
-        for lane in range(w):
-            _start_scene(effects, members[lane], spheres, k, d0, lam, inv_m, dt, first, schedules, sampled, rates, u0,
-                         v0, a0, known, plastic, holder, out_horn, out_first, out_last, out_overlap)  # fmt: skip
-        (x, p, v, a, f, kl, d0l, laml, plastic_l, inv_ml, dtl, predict_l, half_dt, half_dt2, drag, friction,
-         inverse_slip, left, done, until_record) = _pack_lanes(members, spheres, k, d0, lam, inv_m, dt, predict, first,
-                                                               steps, every, u0, v0, a0, plastic, holder)  # fmt: skip
+        blocks, per_sphere, per_contact, plastic_l, counters = _pack_lanes(
+            members, spheres, k, d0, lam, inv_m, dt, predict, first, steps, every, u0, v0, a0, plastic, holder
+        )
+        x, p, left, done, until_record = blocks[0], blocks[1], counters[0], counters[1], counters[2]
+        v, a, inv_ml, dtl, predict_l = per_sphere[0], per_sphere[1], per_sphere[2], per_sphere[3], per_sphere[4]
+        half_dt, half_dt2, drag, friction, inverse_slip = (per_sphere[5], per_sphere[6], per_sphere[7], per_sphere[8],
+                                                           per_sphere[9])  # fmt: skip
+        f, kl, d0l, laml, peak = per_contact[0], per_contact[1], per_contact[2], per_contact[3], per_contact[4]
         ns, nc = v.shape[0], f.shape[0]
         x_in, p_in, f_left, f_right = x[w : w + ns], p[w : w + ns], f[:ns], f[w : w + ns]
         x_left, x_right, p_left, p_right = x[:nc], x[w : w + nc], p[:nc], p[w : w + nc]
         horn_u, horn_v = np.zeros((CHUNK_STEPS, w)), np.zeros((CHUNK_STEPS, w))
         tip_u, tip_v = np.empty(CHUNK_STEPS), np.empty(CHUNK_STEPS)
-        written = np.ones(w, np.int64)
         recording = out_overlap.shape[1] > 0
+        # The start: one step of length 0 to each lane's tip at its first step (x + 0 dt = x, v + 0 dt = v: the
+        # contact forces and accelerations of the state, `contact_forces` and `accelerations`' operations, which
+        # the batch then never compiles), the plastic history moved by those forces, output sample 0 written.
+        for lane in range(w):
+            _lane_tip(members[lane], lane, done[lane] - 1, np.int64(1), dt, schedules, sampled, rates, tip_u, tip_v,
+                      horn_u, horn_v)  # fmt: skip
+        given_a, no_step = a.copy(), np.zeros(ns)
+        written, start_record = np.zeros(w, np.int64), np.ones(w, np.int64)
+        _lane_steps(effects, x, p, x_in, p_in, x_left, x_right, p_left, p_right, v, a, f, f_left, f_right, horn_u,
+                    horn_v, np.int64(1), w, kl, d0l, laml, inv_ml, no_step, no_step, no_step, no_step, plastic_l, drag,
+                    friction, inverse_slip, members, np.ones(w, np.int64), start_record, every, written, spheres,
+                    recording, peak, out_horn, out_first, out_last)  # fmt: skip
+        for lane in range(w):
+            s = members[lane]
+            until_record[lane] = every[s]
+            if known[s]:  # a state that brings its accelerations keeps them
+                for i in range(spheres[s]):
+                    a[i * w + lane] = given_a[i * w + lane]
         active = 0
         for lane in range(w):
             if left[lane] > 0:
@@ -296,16 +287,16 @@ def batch_kernel(effects: int) -> Callable:
                               horn_u, horn_v)  # fmt: skip
             _lane_steps(effects, x, p, x_in, p_in, x_left, x_right, p_left, p_right, v, a, f, f_left, f_right, horn_u,
                         horn_v, count, w, kl, d0l, laml, inv_ml, dtl, predict_l, half_dt, half_dt2, plastic_l, drag,
-                        friction, inverse_slip, members, left, until_record, every, written, spheres, d0, recording,
-                        out_horn, out_first, out_last, out_overlap)  # fmt: skip
+                        friction, inverse_slip, members, left, until_record, every, written, spheres, recording,
+                        peak, out_horn, out_first, out_last)  # fmt: skip
             for lane in range(w):
                 if left[lane] > 0:
                     left[lane] -= count
                     done[lane] += count
                     if left[lane] == 0:
                         active -= 1
-                        _unpack_lane(members[lane], lane, w, spheres, x, v, a, plastic_l, u0, v0, a0, plastic, horn_u,
-                                     horn_v)  # fmt: skip
+                        _unpack_lane(members[lane], lane, w, spheres, x, v, a, plastic_l, peak, u0, v0, a0, plastic,
+                                     out_overlap, horn_u, horn_v)  # fmt: skip
 
     def run(spheres: np.ndarray, *arrays: np.ndarray) -> None:
         threads = get_num_threads()
