@@ -8,17 +8,19 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .periodicity import impulse_order, impulses, sustained_order
-from .spectrum import amplitude_spectrum, impulse_period, locking_order, spectral_lines
+from .spectrum import Spectrum, amplitude_spectra, amplitude_spectrum, impulse_period, locking_order, spectral_lines
 
 if TYPE_CHECKING:
     from ..physics.scene import Scene
 
 
-def run_metrics(scene: Scene, rate: float, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray) -> dict:
+def run_metrics(scene: Scene, rate: float, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray,
+                spectrum: Spectrum | None = None) -> dict:  # fmt: skip
     """The metrics of one driven run, by name: a sweep's row (the sweep's `METRICS` lists its columns), the
-    regime map's and the paper-drive study's numbers, the batch benchmark's check."""
+    regime map's and the paper-drive study's numbers, the batch benchmark's check. `spectrum`: the output's
+    `amplitude_spectrum` when already computed (`batch_spectra`)."""
     f = scene.drive.frequency
-    lines = spectral_lines(amplitude_spectrum(output, rate))
+    lines = spectral_lines(spectrum if spectrum is not None else amplitude_spectrum(output, rate))
     # `periodicity.spectral_order`'s reading of the same spectrum (computed once: the FFT is most of a row's cost).
     k_spec, k_imp = locking_order(lines.lowest, f), impulse_order(output, rate, f)
     # Over the last drive periods of the burst: meaningful for a long drive (the regime map's 60-cycle sweep).
@@ -39,3 +41,20 @@ def run_metrics(scene: Scene, rate: float, horn_v: np.ndarray, first_v: np.ndarr
         "peak_first_velocity": float(np.max(first_v)),
         "peak_output_velocity": float(np.max(output)),
     }
+
+
+def batch_spectra(scenes: list[Scene], outputs: list[np.ndarray], workers: int = 1) -> list[Spectrum | None]:
+    """The output spectra of a batch's runs for `run_metrics`: the records of one length and output rate in one
+    `amplitude_spectra` call (on `workers` threads), the same numbers as one `amplitude_spectrum` a run. A record
+    too short for a spectrum gets None (`run_metrics` then raises for that run alone)."""
+    spectra: list[Spectrum | None] = [None] * len(scenes)
+    groups: dict[tuple[int, float], list[int]] = {}
+    for i, (scene, output) in enumerate(zip(scenes, outputs, strict=True)):
+        groups.setdefault((len(output), scene.output_rate), []).append(i)
+    for (length, rate), members in groups.items():
+        if length < 2:
+            continue
+        for i, spectrum in zip(members, amplitude_spectra(np.stack([outputs[i] for i in members]), rate, workers),
+                               strict=True):  # fmt: skip
+            spectra[i] = spectrum
+    return spectra

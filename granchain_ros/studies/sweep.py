@@ -253,7 +253,7 @@ def run_rows(
     """
     import numba
 
-    from ..analysis.metrics import run_metrics
+    from ..analysis.metrics import batch_spectra, run_metrics
     from ..base.errors import SimulationError
     from ..physics.batch import simulate_batch
     from ..physics.simulate import simulate
@@ -288,12 +288,14 @@ def run_rows(
         started = time.perf_counter()
         results = simulate_batch([scene for _, _, scene, _ in batch], [solver for _, _, _, solver in batch])
         each = (time.perf_counter() - started) / len(batch)
-        for (rid, overrides, scene, solver), r in zip(batch, results, strict=True):
+        spectra = batch_spectra([scene for _, _, scene, _ in batch], [r.output for r in results],
+                                numba.get_num_threads())  # fmt: skip
+        for (rid, overrides, scene, solver), r, spectrum in zip(batch, results, spectra, strict=True):
             if not r.finite:
                 out[rid] = _row(rid, overrides, "failed", "simulation stopped: the state became non-finite")
                 continue
             try:
-                metrics = run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+                metrics = run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output, spectrum)
             except (ValueError, FloatingPointError) as exc:
                 out[rid] = _row(rid, overrides, "failed", f"analysis failed: {exc}")
                 continue

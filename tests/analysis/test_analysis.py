@@ -19,6 +19,31 @@ def test_amplitude_spectrum_gives_fourier_series_magnitudes():
     assert at[146e3] == pytest.approx(0.2, rel=1e-9)
 
 
+def test_a_batchs_spectra_in_one_call_equal_one_spectrum_a_record_bit_for_bit():
+    """`batch_spectra`: records of one length and rate share one 2-D FFT call (two threads here); records of
+    another length, an odd and an even one, a second rate, and one too short for a spectrum (None: `run_metrics`
+    raises for it alone) are grouped apart. Every spectrum is `amplitude_spectrum`'s, bit for bit, with the
+    Fourier-series magnitudes of the test above where the signal is known."""
+    from types import SimpleNamespace
+
+    from granchain_ros.analysis.metrics import batch_spectra
+
+    rng = np.random.default_rng(3)
+    t = np.arange(20000) / RATE
+    known = 0.3 + 0.5 * np.cos(2 * np.pi * 73e3 * t)
+    records = [known, rng.standard_normal(20000), rng.standard_normal(20001), rng.standard_normal(20000),
+               rng.standard_normal(60001), np.zeros(1)]  # fmt: skip
+    rates = [RATE, RATE, RATE, 2 * RATE, RATE, RATE]
+    scenes = [SimpleNamespace(output_rate=r) for r in rates]
+    spectra = batch_spectra(scenes, records, workers=2)
+    assert spectra[-1] is None
+    for x, rate, got in zip(records[:-1], rates[:-1], spectra[:-1], strict=True):
+        want = amplitude_spectrum(x, rate)
+        np.testing.assert_array_equal(got.amplitudes, want.amplitudes)
+        np.testing.assert_array_equal(got.frequencies, want.frequencies)
+    assert spectra[0].amplitudes[np.argmin(abs(spectra[0].frequencies - 73e3))] == pytest.approx(0.5, rel=1e-9)
+
+
 def test_lines_and_period_of_an_impulse_train_locked_at_f_over_3():
     f = 73e3
     period = 3 / f

@@ -57,7 +57,7 @@ def sweep_throughput(
     integration alone against the plain loop on the same scenes. All timed in turn in this run."""
     import numba
 
-    from ...analysis.metrics import run_metrics
+    from ...analysis.metrics import batch_spectra, run_metrics
     from ...physics.batch import simulate_batch
 
     amplitudes = np.geomspace(0.3e-6, 2.0e-6, count)
@@ -77,8 +77,9 @@ def sweep_throughput(
         def run() -> None:
             numba.set_num_threads(n_threads)
             batches[n_threads] = simulate_batch(scenes)
-            for scene, r in zip(scenes, batches[n_threads], strict=True):
-                run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+            spectra = batch_spectra(scenes, [r.output for r in batches[n_threads]], n_threads)
+            for scene, r, spectrum in zip(scenes, batches[n_threads], spectra, strict=True):
+                run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output, spectrum)
 
         return run
 
@@ -87,8 +88,9 @@ def sweep_throughput(
         simulate_batch(scenes)
 
     def metrics_only() -> None:
-        for scene, r in zip(scenes, batches[1], strict=True):
-            run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output)
+        spectra = batch_spectra(scenes, [r.output for r in batches[1]], 1)
+        for scene, r, spectrum in zip(scenes, batches[1], spectra, strict=True):
+            run_metrics(scene, scene.output_rate, r.horn_v, r.first_v, r.output, spectrum)
 
     plain_loop = _plain_loop(scenes)
     paths = {"one at a time (`simulate` + metrics)": one_at_a_time, "batch kernel + metrics, 1 thread": batch(1),

@@ -10,13 +10,16 @@ every contact again, on another method.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ...physics.contact import chain_constants, flat_contact_modulus
 from ...physics.materials import YIELD_ONSET
 from ...physics.scene import Scene, scene_from_dict
+
+if TYPE_CHECKING:
+    from ...analysis.spectrum import Spectrum
 
 
 def _pressure_excess(modulus: float, radius: float, delta: float, materials: tuple) -> float:
@@ -79,14 +82,15 @@ def full_contacts(scene: Scene, u: np.ndarray, horn_u: np.ndarray) -> dict:
 
 
 def measure(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray, output: np.ndarray,
-            peak_overlap: np.ndarray | None = None) -> dict:  # fmt: skip
+            peak_overlap: np.ndarray | None = None, spectrum: Spectrum | None = None) -> dict:  # fmt: skip
     """The numbers a target is checked on: `run_metrics`', the largest impulse's band (`band_centre`, `band_width`
     [Hz], None without a train: analysis/band.py) and the contacts' excess over the yield onset (every contact
-    when `peak_overlap` is given, else the horn and wall ones from the channels)."""
+    when `peak_overlap` is given, else the horn and wall ones from the channels); `spectrum`: the output's, when
+    computed with the batch's (`batch_spectra`)."""
     from ...analysis.band import impulse_band
     from ...analysis.metrics import run_metrics
 
-    m = run_metrics(scene, scene.output_rate, horn_v, first_v, output)
+    m = run_metrics(scene, scene.output_rate, horn_v, first_v, output, spectrum)
     band = impulse_band(output, scene.output_rate)
     m["band_centre"] = band.centre if band else None
     m["band_width"] = band.width if band else None
@@ -99,20 +103,23 @@ def measure(scene: Scene, t: np.ndarray, horn_v: np.ndarray, first_v: np.ndarray
 
 def evaluate_scenes(scene_dicts: list[dict[str, Any]], numba_threads: int | None = None) -> list[dict]:
     """Measure each scene (its keys as written): one `simulate_batch` call; a failure is {"error": ...}."""
+    import numba
+
+    from ...analysis.metrics import batch_spectra
     from ...physics.batch import simulate_batch
 
     if numba_threads is not None:
-        import numba
-
         numba.set_num_threads(max(1, min(numba_threads, numba.config.NUMBA_NUM_THREADS)))
     scenes = [scene_from_dict(d) for d in scene_dicts]
+    results = simulate_batch(scenes)
+    spectra = batch_spectra(scenes, [r.output for r in results], numba.get_num_threads())
     out = []
-    for scene, r in zip(scenes, simulate_batch(scenes), strict=True):
+    for scene, r, spectrum in zip(scenes, results, spectra, strict=True):
         if not r.finite:
             out.append({"error": "the state became non-finite"})
             continue
         try:
-            out.append(_plain(measure(scene, r.t, r.horn_v, r.first_v, r.output, r.peak_overlap)))
+            out.append(_plain(measure(scene, r.t, r.horn_v, r.first_v, r.output, r.peak_overlap, spectrum)))
         except (ValueError, FloatingPointError) as exc:
             out.append({"error": f"analysis failed: {exc}"})
     return out
