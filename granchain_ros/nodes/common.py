@@ -528,6 +528,26 @@ def _ignore_signals() -> None:
             signal.signal(sig, signal.SIG_IGN)
 
 
+def _quiet_half_built_tasks() -> None:
+    """Drop one unraisable exception: a signal's KeyboardInterrupt can land inside the constructor of an rclpy
+    Task (spin makes one per callback), and the half-built Task's `Future.__del__` then fails with AttributeError
+    (no `_exception`) when it is collected: Python prints that as "Exception ignored in ..." with a traceback,
+    after the node's one line (seen once in a loaded run of tests/cli/test_start_up_signals.py). Every other
+    unraisable exception is printed as before."""
+    import sys
+
+    default = sys.unraisablehook
+
+    def hook(unraisable: Any) -> None:
+        where = unraisable.object
+        if (isinstance(unraisable.exc_value, AttributeError) and getattr(where, "__module__", None) == "rclpy.task"
+                and getattr(where, "__qualname__", None) == "Future.__del__"):  # fmt: skip
+            return
+        default(unraisable)
+
+    sys.unraisablehook = hook
+
+
 def _interrupted_while_starting() -> int:
     import sys
 
@@ -548,6 +568,7 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None = None) -> int
     with contextlib.suppress(OSError, ValueError, AttributeError, RuntimeError):  # a stderr without a descriptor
         faulthandler.enable()
     _interrupt_by_raising()
+    _quiet_half_built_tasks()
     try:
         init_ros(args)
     except InputError as exc:  # a missing --params-file, ROS arguments rcl cannot parse: one line

@@ -154,3 +154,23 @@ def test_every_running_entry_point_exits_130_on_a_signal(tmp_path):
                 proc.wait()
     assert not problems, "\n".join(problems)
     assert inspect_session(tmp_path / "r.mcap").complete  # the recorder's session, finished on the signal
+
+
+def test_a_task_half_built_by_a_signal_is_collected_without_a_traceback_and_other_failures_still_print():
+    """The case a loaded run once showed after a node's one line: a KeyboardInterrupt inside rclpy's Task
+    constructor leaves a Task whose `Future.__del__` fails when it is collected. A node process drops exactly that
+    unraisable exception (nodes.common, installed by spin_node); a failing __del__ of anything else still prints."""
+    code = (
+        "import gc, rclpy.task\n"
+        "from granchain_ros.nodes.common import _quiet_half_built_tasks\n"
+        "_quiet_half_built_tasks()\n"
+        "half = rclpy.task.Task.__new__(rclpy.task.Task)\n"  # the constructor never ran: no _exception
+        "del half; gc.collect()\n"
+        "class Other:\n"
+        "    def __del__(self):\n"
+        "        raise AttributeError('other')\n"
+        "o = Other(); del o; gc.collect()\n"
+    )
+    err = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60).stderr
+    assert "_exception" not in err and "Future.__del__" not in err
+    assert "Other.__del__" in err and "AttributeError: other" in err
