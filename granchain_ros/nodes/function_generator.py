@@ -124,13 +124,15 @@ class FunctionGeneratorNode(ManagedNode):
             self.report(OK, "inactive, output at 0 V")
 
     def safe_state(self) -> None:
-        if self.generator is not None:
-            self.generator.output_off()
+        generator = getattr(self, "generator", None)  # absent when a signal cut the constructor short
+        if generator is not None:
+            generator.output_off()
 
     def close_instrument(self) -> None:
         self.active = False
-        if self.generator is not None:
-            self.generator.close()  # the real one goes to its safe state first
+        generator = getattr(self, "generator", None)  # absent when a signal cut the constructor short
+        if generator is not None:
+            generator.close()  # the real one goes to its safe state first
             self.generator = None
         self.hardware_id = type(self).hardware_id
 

@@ -200,3 +200,14 @@ def test_interrupted_run_stops_cleanly_and_keeps_what_arrived(tmp_path):
     assert "(interrupted)" in stdout and "input 0, output 0" in stdout and "Traceback" not in stderr
     data = np.load(out)
     assert 0 < data["t"][-1] < 0.2 and len(data["output"]) == len(data["t"])
+
+
+def test_a_generator_node_cut_short_in_its_constructor_still_closes_and_keeps_the_safe_state_quietly():
+    """A signal during the constructor leaves the node without its generator attribute; the clean-up that follows
+    (close, safe state) must not raise (a loaded CI run printed an AttributeError from it at shutdown)."""
+    from granchain_ros.nodes.function_generator import FunctionGeneratorNode
+
+    node = FunctionGeneratorNode.__new__(FunctionGeneratorNode)  # nothing of __init__ ran
+    node.safe_state()
+    node.close_instrument()
+    assert node.active is False and node.hardware_id == FunctionGeneratorNode.hardware_id
