@@ -32,6 +32,7 @@ interior contacts, which the three channels cannot give).
 
 from __future__ import annotations
 
+import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cache
@@ -306,11 +307,19 @@ def batch_kernel(effects: int) -> Callable:
             for members in groups:
                 group_run(members, spheres, *arrays)
             return
-        with ThreadPoolExecutor(min(threads, len(groups))) as pool:  # the kernel releases the GIL (nogil)
-            for done in [pool.submit(group_run, members, spheres, *arrays) for members in groups]:
-                done.result()
+        pool = _pool(threads, os.getpid())  # the kernel releases the GIL (nogil)
+        for done in [pool.submit(group_run, members, spheres, *arrays) for members in groups]:
+            done.result()
 
     return run
+
+
+@cache
+def _pool(threads: int, pid: int) -> ThreadPoolExecutor:
+    """The process's pool of `threads` threads for the batch kernel's groups, made once (per process `pid`: a forked
+    child has none of its parent's threads): a pool made per call cost the assimilating twin (600 small calls)
+    twice its integration (bench twin: 1.12 s against 0.36 s)."""
+    return ThreadPoolExecutor(threads, thread_name_prefix="granchain-batch")
 
 
 def lane_groups(spheres: np.ndarray, threads: int) -> tuple[np.ndarray, np.ndarray]:
