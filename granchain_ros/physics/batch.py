@@ -78,7 +78,8 @@ class BatchOutput:
 
 
 #: The most scenes one core advances side by side (the lanes of one group). 16 doubles are two AVX-512
-#: registers or four AVX2 ones; `granchain bench sweep` measured 8, 16 and 32 (docs/benchmarks.md).
+#: registers or four AVX2 ones. The passes alone, 6 spheres, this machine's AVX-512: 7.8 ns a sphere-step at 1
+#: lane, 1.8 at 8, 1.4 at 16, 1.2 at 32; 16 keeps a batch of a few dozen scenes in a group per core.
 LANES = 16
 
 
@@ -131,8 +132,8 @@ def _lane_steps(effects, x, p, x_in, p_in, x_left, x_right, p_left, p_right, v, 
             if left[lane] > 0:
                 until_record[lane] -= m
                 together = together and until_record[lane] == 0
-        if recording and together:  # `_overlaps`' operations, one vectorised pass over every lane (x_right of
-            for j in range(nc):  # the last contact is the wall's 0 or a padding sphere's: d0 + u - 0.0 = d0 + u)
+        if recording and together:  # the overlaps as `simulate.full_contacts` reads them, d0 + left - right, in
+            for j in range(nc):  # one pass over every lane (the last contact's right is 0: d0 + u - 0.0 = d0 + u)
                 peak[j] = max(peak[j], d0[j] + x_left[j] - x_right[j])
         for lane in range(w):
             if left[lane] > 0 and until_record[lane] == 0:

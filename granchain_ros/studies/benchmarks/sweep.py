@@ -22,15 +22,16 @@ BATCH_PLAIN_GOAL = 1.3
 LANES_GOAL = 3.0
 
 
-def vector_doubles() -> tuple[int, str]:
-    """Doubles in one vector register of this CPU, with the instruction set's name (LLVM's view of the host)."""
+def vector_doubles() -> tuple[int, str, str]:
+    """(doubles in one vector register, the instruction set's name, the CPU's name) as LLVM sees this host: the
+    target numba compiles for."""
     import llvmlite.binding as llvm
 
-    features = llvm.get_host_cpu_features()
+    features, cpu = llvm.get_host_cpu_features(), llvm.get_host_cpu_name()
     for name, width in (("avx512f", 8), ("avx2", 4), ("avx", 4), ("sse2", 2)):
         if features.get(name, False):
-            return width, name.upper()
-    return 1, "no SIMD"
+            return width, name.upper(), cpu
+    return 1, "no SIMD", cpu
 
 
 def _plain_loop(scenes: list[Scene]) -> Callable[[], None]:
@@ -120,11 +121,12 @@ def sweep_throughput(
         f"(tip arrays made beforehand): {ratio[0]:.2f}x ({ratio[1]:.2f}-{ratio[2]:.2f}; goal <= {BATCH_PLAIN_GOAL:g})"
     )
     lanes = _equal_scenes(scene_name, count, duration, repeats)
-    width, isa = vector_doubles()
-    emit(f"- lanes: up to {LANES} scenes side by side per core ({llvm_cpu()}: {isa}, {width} doubles a vector); "
+    width, isa, cpu = vector_doubles()
+    ns = 1e9 / lanes["sphere_steps"]
+    emit(f"- lanes: up to {LANES} scenes side by side per core ({cpu}: {isa}, {width} doubles a vector); "
          f"{count} {scene_name} scenes that differ only in tip amplitude, {duration * 1e6:.0f} us, integration "
-         f"alone, 1 thread: {lanes['lanes'].min() * per_equal(lanes):.2f} ns per sphere-step in lanes, "
-         f"{lanes['alone'].min() * per_equal(lanes):.2f} by `simulate` one at a time: {lanes['ratio'][0]:.2f}x "
+         f"alone, 1 thread: {lanes['lanes'].min() * ns:.2f} ns per sphere-step in lanes, "
+         f"{lanes['alone'].min() * ns:.2f} by `simulate` one at a time: {lanes['ratio'][0]:.2f}x "
          f"({lanes['ratio'][1]:.2f}-{lanes['ratio'][2]:.2f}; goal >= {LANES_GOAL:g}); the drive, evaluated for "
          f"each lane in turn, {lanes['drive'] * 1e9:.2f} ns per sphere-step of it")  # fmt: skip
     rows["lanes_over_alone"] = lanes["ratio"]
@@ -145,18 +147,6 @@ def _drive_only(schedule, dt, steps):  # noqa: ANN001, ANN202
         drive_steps(schedule, dt, done + 1, count, x, v)
         done += count
     return x[0]
-
-
-def llvm_cpu() -> str:
-    """LLVM's name for this CPU (the target numba compiles for)."""
-    import llvmlite.binding as llvm
-
-    return llvm.get_host_cpu_name()
-
-
-def per_equal(lanes: dict) -> float:
-    """ns per sphere-step for the times of `_equal_scenes`."""
-    return 1e9 / lanes["sphere_steps"]
 
 
 def _equal_scenes(scene_name: str, count: int, duration: float, repeats: int) -> dict:
