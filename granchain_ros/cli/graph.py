@@ -284,7 +284,15 @@ def describe_range(descriptor: Any) -> str:
     return ""
 
 
+#: Seconds a service call waits for its answer before it asks again (within the command's --wait).
+CALL_RETRY = 2.0
+
+
 def _call(session: GraphSession, service_type: type, name: str, request: Any, wait: float) -> Any:
+    """The service's answer to `request` (the parameter services' requests are reads: safe to send again), or None
+    after `wait` seconds. A server is "ready" once it sees our requests, which can be before our reader of its
+    answers is matched: the first answer is then lost (the likely cause of a loaded CI run's 30 s without an
+    answer, the node listed), so an unanswered request is sent again every CALL_RETRY seconds."""
     client = session.node.create_client(service_type, name)
     try:
         deadline = time.monotonic() + wait
@@ -292,9 +300,15 @@ def _call(session: GraphSession, service_type: type, name: str, request: Any, wa
             if time.monotonic() >= deadline:
                 return None
             session.spin(0.1)
-        future = client.call_async(request)
-        session.executor.spin_until_future_complete(future, timeout_sec=max(wait, 1.0))
-        return future.result() if future.done() else None
+        while True:
+            future = client.call_async(request)
+            left = deadline - time.monotonic()
+            session.executor.spin_until_future_complete(future, timeout_sec=max(min(left, CALL_RETRY), 1.0))
+            if future.done():
+                return future.result()
+            client.remove_pending_request(future)
+            if time.monotonic() >= deadline:
+                return None
     finally:
         session.node.destroy_client(client)
 

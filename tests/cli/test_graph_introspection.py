@@ -170,3 +170,46 @@ def test_a_run_is_seen_only_when_discoverable(domain, capsys):
         assert code == 0
         assert alive, "the run ended before the listing did"
         assert ("  /chain\n" in out and "/vibrometer/output/velocity" in out) is seen, out
+
+
+def test_a_service_answer_lost_to_discovery_is_asked_for_again_until_the_wait_runs_out(monkeypatch):
+    """`_call` against a stand-in client whose first answer never arrives (the reader of answers not yet matched,
+    as a loaded CI run once saw): the request goes out again after CALL_RETRY seconds and the second answer is
+    returned; a server that never answers gives None once --wait has passed, after one request per retry."""
+    from types import SimpleNamespace
+
+    from granchain_ros.cli import graph
+
+    class Client:
+        def __init__(self, answer_on: int) -> None:
+            self.sent, self.dropped, self.answer_on = 0, 0, answer_on
+
+        def service_is_ready(self) -> bool:
+            return True
+
+        def call_async(self, request: object) -> object:
+            self.sent += 1
+            done = self.sent == self.answer_on
+            return SimpleNamespace(done=lambda: done, result=lambda: f"answer {self.sent}")
+
+        def remove_pending_request(self, future: object) -> None:
+            self.dropped += 1
+
+    clock = [0.0]
+    monkeypatch.setattr(graph.time, "monotonic", lambda: clock[0])
+
+    def session_for(client: Client) -> object:
+        def spin_until(future: object, timeout_sec: float) -> None:
+            clock[0] += timeout_sec  # no answer: the whole timeout passes
+
+        node = SimpleNamespace(create_client=lambda *a: client, destroy_client=lambda c: None)
+        return SimpleNamespace(node=node, spin=lambda t: None,
+                               executor=SimpleNamespace(spin_until_future_complete=spin_until))  # fmt: skip
+
+    late = Client(answer_on=2)
+    assert graph._call(session_for(late), object, "/n/list_parameters", None, wait=30.0) == "answer 2"
+    assert late.sent == 2 and late.dropped == 1 and clock[0] == pytest.approx(2 * graph.CALL_RETRY)
+    clock[0] = 0.0
+    never = Client(answer_on=0)
+    assert graph._call(session_for(never), object, "/n/list_parameters", None, wait=7.0) is None
+    assert never.sent == 4 and clock[0] == pytest.approx(7.0)  # at 0, 2, 4 and 6 s; the last waits 1 s
