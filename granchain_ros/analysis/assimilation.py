@@ -4,8 +4,8 @@ Driven only by the measured input channel, the model chain drifts off the rig on
 the input channel's noise, integrated into the tip's displacement, is a random walk of a few
 nanometres over 300 us, comparable to the static overlaps, and the chaotic chain amplifies it.
 Here an ensemble of `members` chains follows the record, each advanced by the batch kernel
-(`physics.batch.batch_kernel`, the members one `prange` batch, their state in place between
-windows) and corrected by the measured output velocity as it arrives.
+(`physics.batch.batch_kernel`, the members one batch, side by side in its SIMD lanes, their state in
+place between windows) and corrected by the measured output velocity as it arrives.
 
 - **State** of a member: the N displacements and N velocities of the spheres, and the offset of
   its tip displacement (the integrated drive's error, applied to the member's drive table from the
