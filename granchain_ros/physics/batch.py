@@ -278,6 +278,9 @@ def batch_kernel(effects: int) -> Callable:
         for lane in range(w):
             if left[lane] > 0:
                 active += 1
+            else:  # a scene asked for no steps (resumed at its end): its started state goes back as it is
+                _unpack_lane(members[lane], lane, w, spheres, x, v, a, plastic_l, peak, u0, v0, a0, plastic,
+                             out_overlap, horn_u, horn_v)  # fmt: skip
         while active > 0:
             count = np.int64(CHUNK_STEPS)  # not the literal: it would type `_lane_steps` and `_lane_tip` a second time
             for lane in range(w):

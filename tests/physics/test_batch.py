@@ -118,3 +118,34 @@ def test_lane_groups_cut_the_scenes_in_order_of_sphere_count_at_most_lanes_each_
     assert lane_groups(np.array([10, 3, 6, 6]), threads=2)[1].tolist() == [0, 2, 4]  # a group per thread
     assert LANES == 16 and lane_groups(np.full(40, 6), threads=1)[1].tolist() == [0, 13, 26, 40]  # <= 16 each
     assert lane_groups(np.array([6]), threads=2)[1].tolist() == [0, 1]  # never an empty group
+
+
+def test_a_scene_resumed_at_its_last_step_returns_its_started_state_beside_one_that_runs():
+    """A state at the scene's last step asks for no steps: the batch still starts it, as `ChainStepper` would (the
+    accelerations from the model's `contact_forces` and `accelerations`, called here from Python) and returns it
+    with its one output sample and its contacts' overlaps, even when it shares its group with a scene that runs."""
+    from granchain_ros.physics.contact import chain_constants
+    from granchain_ros.physics.drive import schedule_motion
+    from granchain_ros.physics.model import EffectSet, accelerations, contact_forces
+
+    scene = load_scene("paper-3", {"duration": 5e-6})
+    (run,) = simulate_batch([scene])
+    end = BatchState(run.state.u, run.state.v, None, None, run.state.step)
+    outs = simulate_batch([scene, scene], states=[end, None])
+    out = outs[0]
+    c = chain_constants(scene)
+    chain = c.arrays()
+    t_end = np.array([end.step * scene.time_grid().dt])
+    hu, hv = (float(z[0]) for z in schedule_motion(scene.drive_schedule(), t_end))  # the tip there, same closed form
+    force, a = np.zeros(scene.spheres + 1), np.zeros(scene.spheres)
+    code = EffectSet.of(scene).code
+    contact_forces(code, end.u.copy(), end.v.copy(), a, hu, hv, chain, 0.0, force, True)
+    accelerations(code, force, end.v.copy(), chain, a)
+    np.testing.assert_array_equal(out.state.a, a)
+    np.testing.assert_array_equal(out.state.u, end.u)
+    np.testing.assert_array_equal(out.output, [end.v[-1]])
+    d0 = c.static_overlap
+    u = end.u
+    overlaps = np.concatenate([[d0[0] + hu - u[0]], d0[1:-1] + u[:-1] - u[1:], [d0[-1] + u[-1]]])
+    np.testing.assert_array_equal(out.peak_overlap, overlaps)
+    np.testing.assert_array_equal(outs[1].output, run.output)  # its neighbour ran as alone
