@@ -315,7 +315,15 @@ def _lab_provenance(result: Calibration) -> dict:
     }  # fmt: skip
     if result.misfit is not None:
         m = result.misfit
-        out["misfit_test"] = {"ljung_box_q": m.q, "p": m.p, "flagged": m.flagged, "looks_like": list(m.looks_like)}
+        out["misfit_test"] = {
+            "ljung_box_q": m.q,
+            "p": m.p,
+            "level": m.level,
+            "level_p": m.level_p,
+            "threshold": m.threshold,
+            "flagged": m.flagged,
+            "looks_like": list(m.looks_like),
+        }
     return out
 
 

@@ -59,6 +59,56 @@ def test_noise_level_and_colour_from_the_quiet_start():
     assert noise.long_run > 2  # the low-pass keeps the low-frequency density: a mean scatters more than white's
 
 
+def test_the_drive_channels_noise_without_a_quiet_start_is_read_above_the_drive_not_above_fs_4():
+    """The tip moving from the first sample, 3 mm/s of white noise (its density at 5 MHz) through a decoder's 1.5 MHz
+    2nd-order low-pass (made at 20 MHz, every 4th sample kept): the level read between 2 f and fs/4 is within 15%
+    of 3 mm/s on 5 records, where the spectrum above fs/4, which the low-pass takes down, reads under 0.7 x it; on a
+    white 1 mm/s record the new band reads within 10% of 1 mm/s (the drive's line does not enter it)."""
+    from scipy.signal import butter, lfilter
+
+    from granchain_ros.analysis.calibration.noise import Noise
+
+    rng = np.random.default_rng(8)
+    white = Noise(1.0, "an output without a quiet start", np.ones(1))  # no colour to borrow
+    b, a = butter(2, 1.5e6, fs=20e6)
+    tip = _tip(6000, 20e6)
+    for _ in range(5):
+        x = lfilter(b, a, tip + 2 * 3e-3 * rng.standard_normal(len(tip)))[::4]
+        noise = estimate_noise(x, 5e6, white, F)
+        assert not noise.quiet and abs(noise.rms / 3e-3 - 1) < 0.15, noise
+        assert "between 146 kHz and fs/4 = 1250 kHz" in noise.method
+        assert estimate_noise(x, 5e6, white).rms < 0.7 * 3e-3
+        plain = estimate_noise(_tip(3000) + 1e-3 * rng.standard_normal(3000), RATE, white, F)
+        assert abs(plain.rms / 1e-3 - 1) < 0.1, plain
+
+
+def test_without_a_quiet_start_the_floor_is_the_fitted_residuals_level_less_the_input_noises_share():
+    """No quiet start (the output moves from its first sample): the floor is sqrt(r.r / (n - p - 2) - mean e^2) x
+    the spectral floor when that is above 1 (r the residual in units of the spectral floor, e the input-noise
+    refits' effects, p keys), by hand; below 1 the spectral floor stays; with a quiet start it is the quiet
+    start's."""
+    from granchain_ros.analysis.calibration.data import Data
+    from granchain_ros.analysis.calibration.fit import refined_floor
+    from granchain_ros.analysis.calibration.noise import Noise
+
+    rng = np.random.default_rng(4)
+    n = 3000
+    t = np.arange(n) / RATE
+    moving = 0.05 * np.cos(2 * math.pi * F * t) + 1e-3 * rng.standard_normal(n)
+    data = Data(moving, RATE, output_model=Noise(1e-3, "no quiet start: the spectrum above fs/4 (white assumed)"))
+    assert not data.compare_model.quiet and data.step == 4
+    r = 2.0 * rng.standard_normal(400)
+    effects = [0.8 * rng.standard_normal(400) for _ in range(24)]
+    explained = float(np.mean([np.mean(e**2) for e in effects]))
+    floor = refined_floor(data, r, False, effects, 2)
+    expected = data.compare_model.rms * math.sqrt(float(r @ r) / 396 - explained)
+    assert abs(floor.rms / expected - 1) < 1e-12 and "the fitted residual's rms over 400 samples" in floor.method
+    quiet = refined_floor(data, 0.9 * r / 2.0, False, None, 2)
+    assert quiet.rms == data.compare_model.rms
+    noisy = Data(_quiet_then_signal(1e-3 * rng.standard_normal(n), 400), RATE)
+    assert refined_floor(noisy, r, False, effects, 2).rms == noisy.compare_model.rms
+
+
 def test_input_offset_and_drift_from_the_tips_period_averaged_displacement():
     """A tip plus 3 mm/s offset, 20 m/s^2 drift and 1 mm/s noise: both recovered within 3 printed sigmas; the
     sigmas match the scatter over 20 noise draws within a factor 1.6."""
@@ -122,8 +172,47 @@ def test_low_passed_noise_is_not_a_misfit_as_compared():
         raw = decoder_noise(3000)
         assert ljung_box(raw, first=1) > 10 * 20
         r = data.compared(raw) / data.compare_model.rms
-        flags += misfit_test(LineProjector(data.compare_rate)(r), data.compare_model, data.compare_rate, F).flagged
+        test = misfit_test(LineProjector(data.compare_rate)(r), data.compare_model, data.compare_rate, F,
+                           quiet_floor=data.output_model)  # fmt: skip
+        assert math.isfinite(test.level_p)  # the level tested too, against the quiet start's estimate
+        flags += test.flagged
     assert flags <= 1
+
+
+def test_the_residuals_level_is_tested_against_the_quiet_starts_with_that_estimates_own_error():
+    """White noise, its level read from the record's quiet start. A residual 1.8 x the noise but white is flagged by
+    its level alone (Ljung-Box, scale-free, sees nothing), and the warning says so; without a quiet start the level
+    is not tested. Over 300 clean residuals, each against its own record's estimate from a quiet start of 48-100
+    samples (a MAD's sampling error there is about 15%), the level part (at 0.5%) flags at most 5 (1.5 expected;
+    P(> 5) = 0.4%), while a test that ignores the estimate's error flags many more. (Ljung-Box's own false alarms
+    from so short a quiet start, whose AR colour model is rough, are docs/twin.md's, not this test's.)"""
+    rng = np.random.default_rng(21)
+    n = 400
+
+    def record_noise(quiet):
+        return estimate_noise(_quiet_then_signal(1e-3 * rng.standard_normal(quiet + 1000), quiet), RATE)
+
+    noise = record_noise(400)
+    assert 200 <= noise.quiet <= 400, noise
+    loud = LineProjector(RATE)(1.8 * noise.sample(rng, n) / noise.rms)
+    test = misfit_test(loud, noise, RATE, F, quiet_floor=noise)
+    assert test.flagged and test.p > test.threshold and test.level_p < 1e-4 and 1.6 < test.level < 2.0, test
+    assert "its level" in test.warning() and "Ljung-Box p" not in test.warning()
+    blind = misfit_test(loud, noise, RATE, F)
+    assert not blind.flagged and not math.isfinite(blind.level_p)
+    flags = naive = tested = 0
+    while tested < 300:
+        noise = record_noise(100)
+        if not noise.quiet:  # a short quiet start is sometimes not found (then the level is not tested)
+            continue
+        assert 48 <= noise.quiet <= 100, noise
+        tested += 1
+        r = LineProjector(RATE)(1e-3 * rng.standard_normal(n) / noise.rms)  # in units of the estimate
+        test = misfit_test(r, noise, RATE, F, quiet_floor=noise)
+        flags += test.level_p < test.threshold
+        naive += abs(math.log(test.level)) > 2.58 * math.sqrt(2 / n)  # a 1% two-sided test ignoring the estimate
+    assert flags <= 5, flags
+    assert naive > 30, naive
 
 
 def _one_line(capsys):
@@ -254,18 +343,8 @@ GOAL_SESSIONS = {
 }
 
 
-#: Measured and missed (2026-12-18): on the 6-sphere 5 MHz session damping lands 2.6 sigma off (seed 0; seeds 0-3:
-#: +3.5%, -1.0%, -0.7%, +3.0%, the first and last beyond 2.5 sigma) and the misfit test does not flag it. The fit's
-#: window ends early there (42-57 us), and the sigmas of a short window come out too small (docs/twin.md).
-MISSED = {"6 spheres, 5 MHz": "damping 2.6 sigma off, unflagged: the sigmas of a window that ends early are too small"}
-
-
 @pytest.mark.hard
-@pytest.mark.parametrize(
-    "name",
-    [pytest.param(n, marks=pytest.mark.xfail(reason=MISSED[n], strict=True)) if n in MISSED else n
-     for n in GOAL_SESSIONS],
-)  # fmt: skip
+@pytest.mark.parametrize("name", list(GOAL_SESSIONS))
 def test_goal_sessions_are_within_their_bounds_or_warned(tmp_path, capsys, name):
     """Damping within 8% and precompression within 12%, each within 2.5 sigma, or a warning that names the cause
     (the misfit test's): no session silently wrong."""

@@ -127,7 +127,7 @@ class Data:
         if math.isnan(self.output_noise):
             self.output_noise = self.output_model.rms
         if self.input is not None and self.input_model is None:
-            self.input_model = estimate_noise(self.input, self.rate, self.output_model)
+            self.input_model = estimate_noise(self.input, self.rate, self.output_model, self.frequency)
         if self.input is not None and math.isnan(self.input_noise):
             self.input_noise = self.input_model.rms
         self.step = max(1, int(self.rate // COMPARE_RATE)) if self.decimate else 1
@@ -167,7 +167,7 @@ def prepare(output: np.ndarray, input: np.ndarray, rate: float, frequency: float
     """Each channel's noise (level, colour, how estimated), the input's offset and drift (`levels.input_level`)
     removed before the model integrates it, and the pre-burst levels that are not zero within the noise."""
     out_model = estimate_noise(output, rate)
-    in_model = estimate_noise(input, rate, out_model)
+    in_model = estimate_noise(input, rate, out_model, frequency)
     level = input_level(input, rate, frequency, in_model)
     corrected = without_ramp(input, rate, level.offset, level.drift) if math.isfinite(level.offset_sigma) else input
     notes = [

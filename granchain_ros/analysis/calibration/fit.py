@@ -18,7 +18,7 @@ from .keys import fit_keys, scene_value
 from .levels import output_level
 from .misfit import MisfitTest, misfit_test
 from .model import Evaluator, Model, jacobian, local_evaluator, local_fit
-from .noise import Noise
+from .noise import Noise, differences_rms
 from .result import Calibration
 from .uncertainty import (
     COVARIANCE_LAGS,
@@ -89,7 +89,7 @@ def calibrate(
     followed = windows[: stage + 1]
 
     # 3. uncertainty at the optimum, on the final window
-    r, floor, floor_method, scale, cov_jacobian, cov_input, effects = _uncertainty(model, x_fit, lo, hi, full, say)
+    r, floor, scale, cov_jacobian, cov_input, effects = _uncertainty(model, x_fit, lo, hi, full, say)
     n_out = model.samples(full)
     noise = data.compare_model
     r_start = model.residuals([start_x], full)[0]
@@ -100,15 +100,16 @@ def calibrate(
     raw = data.compared(model.evaluate([scene])[0].output[: model.record_samples(full)])[:n_out]
     model_output = data.compare[:n_out] + r[:n_out] * data.compare_model.rms
     levels = [data.input_level] if data.input_level is not None else []
-    levels.append(output_level(data.compare[:n_out] - raw, data.compare_rate, _scaled(noise, floor)))
+    levels.append(output_level(data.compare[:n_out] - raw, data.compare_rate, _scaled(noise, floor.rms)))
+    quiet = data.output_model if noise.quiet and not model.compare_input else None  # the level tested against it
     misfit = misfit_test(r[:n_out] / scale, noise, data.compare_rate, base.drive.frequency,
-                         [e / scale for e in effects] if effects else None)  # fmt: skip
+                         [e / scale for e in effects] if effects else None, quiet_floor=quiet, scale=scale)  # fmt: skip
     warnings = _warnings(windows, stage, misfit)
     result = Calibration(
         keys=fitted, correlation=correlation, scene=scene, window=full, windows=followed,
-        residual_before=residual_before, residual_after=residual_after, noise_floor=floor,
+        residual_before=residual_before, residual_after=residual_after, noise_floor=floor.rms,
         evaluations=0, wall_time=0.0, model_output=model_output, data_output=data.compare[:n_out].copy(),
-        rate=data.compare_rate, starts_tried=len(starts), warnings=warnings, noise_method=floor_method, levels=levels,
+        rate=data.compare_rate, starts_tried=len(starts), warnings=warnings, noise_method=floor.method, levels=levels,
         misfit=misfit,
     )  # fmt: skip
     if landscape and len(keys) >= 2:
@@ -121,48 +122,76 @@ def calibrate(
 
 def _uncertainty(model: Model, x: np.ndarray, lo: np.ndarray, hi: np.ndarray, window: float,
                  say: Callable[[str], None]) -> tuple:  # fmt: skip
-    """At the optimum `x` on `window` [s]: (residuals, the refined floor [m/s] and its method, that floor over the
-    one the residuals are in units of, the output noise's covariance, the input noise's, the refits' effects)."""
+    """At the optimum `x` on `window` [s]: (residuals, the floor [m/s] (`Floor`), that floor over the one the
+    residuals are in units of, the output noise's covariance, the input noise's, the refits' effects)."""
     data, base = model.data, model.base
     r = model.residuals([x], window)[0]
     jac = jacobian(model, x, lo, hi, window, COVARIANCE_STEP)
     n_out = model.samples(window)
-    floor, floor_method = _refined_floor(data, r[:n_out], model.compare_input)
-    scale = floor / data.compare_model.rms
-    noise = data.compare_model
-    rho = noise.autocorrelation(COVARIANCE_LAGS) if len(noise.ar) > 1 else None
-    cov_jacobian = covariance(jac, rho, n_out) * scale**2
-    cov_input = np.zeros_like(cov_jacobian)
+    cov_input = np.zeros((len(x), len(x)))
     effects: list[np.ndarray] | None = None
     if base.measured is not None and math.isfinite(data.input_noise) and data.input_noise > 0:
         say(f"input-noise refits: {INPUT_REFITS} on {window * 1e6:.1f} us")
         cov_input, effects = input_noise_scatter(model, x, lo, hi, window)
-    return r, floor, floor_method, scale, cov_jacobian, cov_input, effects
+    floor = refined_floor(data, r[:n_out], model.compare_input, effects, len(x))
+    scale = floor.rms / data.compare_model.rms
+    noise = data.compare_model
+    rho = noise.autocorrelation(COVARIANCE_LAGS) if len(noise.ar) > 1 else None
+    cov_jacobian = covariance(jac, rho, n_out) * scale**2
+    return r, floor, scale, cov_jacobian, cov_input, effects
 
 
 #: Output samples over the quiet start's above which the floor is refined from the fitted residual (white noise).
 REFINE_RATIO = 10
 
 
-def _refined_floor(data: Data, r: np.ndarray, compare_input: bool) -> tuple[float, str]:
-    """The compared output's noise rms and how it was estimated: the quiet start's (`noise.estimate_noise`), or, on
-    a fitted window `REFINE_RATIO` x longer than the quiet start, 1.4826 x the median absolute deviation of the
-    fitted residual's first differences / sqrt(2 (1 - rho_1)) with rho_1 the noise's lag-1 correlation (the
-    differences keep the noise and drop most of the slow part a clattering chain's sensitivity to the drive's
-    noise leaves; the median ignores the sharp impulses)."""
+@dataclasses.dataclass
+class Floor:
+    """The compared output's noise rms [m/s] and how it was estimated."""
+
+    rms: float
+    method: str
+
+
+def refined_floor(data: Data, r: np.ndarray, compare_input: bool, effects: list[np.ndarray] | None = None,
+                  keys: int = 0) -> Floor:  # fmt: skip
+    """The compared output's noise floor (`Floor`) at the optimum, `r` the fitted output residual in units of the
+    compared noise model's rms, `effects` the input-noise refits' outputs minus the fit's (same units).
+
+    - With a quiet start, its floor (`noise.estimate_noise`); on a fitted window `REFINE_RATIO` x longer than
+      the quiet start, the fitted residual's `noise.differences_rms` (the differences drop most of the slow part a
+      clattering chain's sensitivity to the drive's noise leaves).
+    - Without one, the spectrum above fs/4 assumes white noise, and a decoder's low-pass makes that level too low
+      for the band the chain's impulses fill (measured: 1.8 mm/s read for 3 mm/s of noise under a 1.5 MHz
+      low-pass at 5 MHz, and 1.5-3 sigma errors that the sigmas did not cover). The floor is then the fitted
+      residual's own level where that is higher: its mean square over the n - p - 2 degrees of freedom the keys
+      and the output's line leave, less the mean square the input channel's noise explains (the refits' effects).
+      A misfit raises it too, so this errs on the safe side, and the residual's level cannot then be tested.
+    """
     noise = data.compare_model
     method = noise.method
     if data.step > 1:
         method += f" (the output anti-aliased and compared at {data.compare_rate / 1e6:.4g} MHz)"
-    if compare_input or not noise.quiet or len(r) < REFINE_RATIO * noise.quiet:
-        return noise.rms, method
-    rho = float(noise.autocorrelation(1)[1])
-    d = np.diff(r * noise.rms)
-    floor = 1.4826 * float(np.median(np.abs(d - np.median(d)))) / math.sqrt(2.0 * (1.0 - rho))
+    if compare_input:
+        return Floor(noise.rms, method)
+    if not noise.quiet:
+        explained = float(np.mean([np.mean(e[: len(r)] ** 2) for e in effects])) if effects else 0.0
+        free = len(r) - keys - 2
+        excess = float(r @ r) / free - explained if free > 0 else float("nan")
+        if math.isfinite(excess) and excess > 1.0:
+            rms = noise.rms * math.sqrt(excess)
+            return Floor(rms, f"the fitted residual's rms over {len(r)} samples and {free} degrees of freedom, less "
+                         f"the input noise's share, which is above the floor without a quiet start ({method}: "
+                         f"{noise.rms:.3g} m/s)")  # fmt: skip
+        return Floor(noise.rms, method)
+    if len(r) < REFINE_RATIO * noise.quiet:
+        return Floor(noise.rms, method)
+    floor = differences_rms(r, noise) * noise.rms
     if not floor > 0:
-        return noise.rms, method
-    return floor, (f"MAD of the fitted residual's differences over {len(r)} samples / sqrt(2 (1 - rho_1)), rho_1 "
-                   f"= {rho:.3f} from the colour of the quiet start's noise: {method}")  # fmt: skip
+        return Floor(noise.rms, method)
+    rho = float(noise.autocorrelation(1)[1])
+    return Floor(floor, f"MAD of the fitted residual's differences over {len(r)} samples / sqrt(2 (1 - rho_1)), "
+                 f"rho_1 = {rho:.3f} from the colour of the quiet start's noise: {method}")  # fmt: skip
 
 
 def _scaled(noise: Noise | None, rms: float) -> Noise:

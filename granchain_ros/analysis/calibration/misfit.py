@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .levels import LineProjector
-from .noise import Noise
+from .noise import Noise, quiet_rms
 
 #: Lags of the Ljung-Box statistic, from `FIRST_LAG` on: lag 1 is where a colour model estimated from a short quiet
 #: start errs most (a misfit's structure, a trend, a drive period of 34 compared samples, spans many lags).
@@ -52,18 +52,34 @@ class MisfitTest:
     flagged: bool
     features: dict[str, float] = field(default_factory=dict)  # z-scores against the nulls
     looks_like: list[str] = field(default_factory=list)
+    level: float = float("nan")  # the residual's rms over the nulls' median rms (nan: the level is not tested)
+    level_p: float = float("nan")  # its p-value against the nulls
+
+    @property
+    def threshold(self) -> float:
+        """Each test's p-value threshold: `FALSE_ALARM` shared by the tests run."""
+        return FALSE_ALARM / (2 if math.isfinite(self.level_p) else 1)
 
     def line(self) -> str:
         verdict = "not noise" if self.flagged else "consistent with noise"
+        level = (
+            f"; its rms {self.level:.2f} x the nulls', p = {self.level_p:.2g}"
+            if math.isfinite(self.level_p)
+            else "; its level not tested (the floor came from the residual or the spectrum: no quiet start)"
+        )
         return (f"misfit test: the residual is {verdict} (Ljung-Box Q = {self.q:.1f} over lags {FIRST_LAG}-"
-                f"{FIRST_LAG + LAGS - 1} of the "
-                f"whitened residual, p = {self.p:.2g} against {self.nulls} null residuals; flagged below "
-                f"p = {FALSE_ALARM:g})")  # fmt: skip
+                f"{FIRST_LAG + LAGS - 1} of the whitened residual, p = {self.p:.2g} against {self.nulls} null "
+                f"residuals{level}; each flagged below p = {self.threshold:.2g}, {FALSE_ALARM:g} in all)")  # fmt: skip
 
     def warning(self) -> str:
         shape = "; ".join(self.looks_like) if self.looks_like else "no single pattern (a broad misfit)"
-        return (f"the residual after the fit is not noise (Ljung-Box p = {self.p:.2g} < {FALSE_ALARM:g}, the noise's "
-                f"colour and the input channel's noise accounted for): it shows {shape}. The model is missing "
+        tests = []
+        if self.p < self.threshold:
+            tests.append(f"Ljung-Box p = {self.p:.2g}")
+        if self.level_p < self.threshold:
+            tests.append(f"its level {self.level:.2f} x what noise leaves, p = {self.level_p:.2g}")
+        return (f"the residual after the fit is not noise ({'; '.join(tests)}; below {self.threshold:.2g}, the "
+                f"noise's colour and the input channel's noise accounted for): it shows {shape}. The model is missing "
                 "something (an effect, a key not fitted, an artefact of the record); the fitted values describe the "
                 "model's best compromise, not the rig")  # fmt: skip
 
@@ -106,10 +122,13 @@ def _describe(name: str, value: float, frequency: float) -> str:
 
 
 def misfit_test(residual: np.ndarray, noise: Noise, rate: float, frequency: float,
-                input_effects: list[np.ndarray] | None = None, seed: int = 7) -> MisfitTest:  # fmt: skip
-    """The test of the module text on `residual` (data - model / noise rms); `input_effects`: refit - fit outputs in
-    the same units (the input channel's noise through the model), one per null residual."""
-    from scipy.stats import chi2
+                input_effects: list[np.ndarray] | None = None, seed: int = 7,
+                quiet_floor: Noise | None = None, scale: float = 1.0) -> MisfitTest:  # fmt: skip
+    """The test of the module text on `residual` (data - model, in units of the floor, `noise`'s rms x `scale`);
+    `input_effects`: refit - fit outputs in the same units (the input channel's noise through the model), one per
+    null residual; `quiet_floor`: the record-rate noise whose quiet start (`Noise.quiet` samples) set `noise`'s
+    rms, against which the residual's level is tested (None: not tested)."""
+    from scipy.stats import chi2, norm
 
     project = LineProjector(rate)
     rng = np.random.default_rng(seed)
@@ -120,14 +139,23 @@ def misfit_test(residual: np.ndarray, noise: Noise, rate: float, frequency: floa
     q_null = np.array([ljung_box(noise.whiten(s)) for s in nulls])
     mean, var = float(np.mean(q_null)), float(np.var(q_null, ddof=1))
     nu = 2.0 * mean**2 / var if var > 0 else float(LAGS)
-    scale = mean / nu
-    p = float(chi2.sf(q / scale, nu)) if math.isfinite(q) else 0.0
+    p = float(chi2.sf(q / (mean / nu), nu)) if math.isfinite(q) else 0.0
     got = features(residual, rate, frequency)
     null_features = [features(s, rate, frequency) for s in nulls]
     z = {}
     for name, value in got.items():
         values = np.array([nf[name] for nf in null_features])
         z[name] = (value - float(values.mean())) / max(float(values.std(ddof=1)), 1e-12)
-    flagged = p < FALSE_ALARM
+    level = level_p = float("nan")
+    if quiet_floor is not None and quiet_floor.quiet:  # in units of the quiet start's level
+        redrawn = [quiet_rms(quiet_floor.sample(rng, quiet_floor.quiet)) / quiet_floor.rms for _ in effects]
+        level_nulls = [project(e[:n] * scale + noise.sample(rng, n) / noise.rms) for e in effects]
+        null_levels = np.log([float(np.mean(s**2)) / f**2 for s, f in zip(level_nulls, redrawn, strict=True)])
+        got_level = math.log(float(np.mean((residual * scale) ** 2)))
+        spread = max(float(np.std(null_levels, ddof=1)), 1e-12)
+        level = math.exp(0.5 * (got_level - float(np.median(null_levels))))
+        level_p = float(norm.sf((got_level - float(np.mean(null_levels))) / spread))
+    threshold = FALSE_ALARM / (2 if math.isfinite(level_p) else 1)
+    flagged = p < threshold or level_p < threshold
     named = sorted((k for k in z if z[k] > FEATURE_Z), key=lambda k: -z[k])
-    return MisfitTest(q, p, len(nulls), flagged, z, [_describe(k, got[k], frequency) for k in named])
+    return MisfitTest(q, p, len(nulls), flagged, z, [_describe(k, got[k], frequency) for k in named], level, level_p)

@@ -1,14 +1,15 @@
 """A channel's noise: its level and colour (`Noise`), estimated robustly from the samples before the channel first
 leaves its starting level (the quiet start: pre-trigger samples, or the last sphere at rest before the first
-impulse reaches it), else from the spectrum above fs/4.
+impulse reaches it), else from the spectrum: above fs/4, or for the drive channel between 2 f and fs/4.
 
 The level is the rms of one sample (what a residual is weighted by): 1.4826 x the median absolute deviation of
 the quiet start after a straight line is removed (an offset and a drift do not enter it, an outlier hardly does).
 The colour is an AR(p) model fitted to the same samples (Yule-Walker): a decoder's low-pass makes neighbouring
 samples correlated, and the misfit test whitens residuals with this model, the uncertainty takes the correlation
 into the covariance, and the input-noise refits draw noise of this colour. Without a quiet start the level is the
-periodogram's mean above fs/4 (white assumed there), and a channel may borrow another channel's colour (the two
-channels of one vibrometer pass the same decoder band).
+periodogram's mean above fs/4 (white assumed there), or for the drive channel (the horn tip, which holds nothing
+but the drive's line) its median between 2 f and fs/4 (`estimate_noise`), and a channel may borrow another
+channel's colour (the two channels of one vibrometer pass the same decoder band).
 """
 
 from __future__ import annotations
@@ -23,6 +24,9 @@ QUIET_SAMPLES = 48
 
 #: Samples of the moving average that finds where a record first leaves its starting level.
 SMOOTHING = 16
+
+#: The moving average leaves the starting level at DEPARTURE x the robust scale x sqrt(g) (`quiet_start`).
+DEPARTURE = 1.5
 
 #: Share of the detected quiet start kept, and the largest ratio of its halves' robust scales (a quiet start is
 #: noise: stationary), x sqrt((1 + rho) / (1 - rho)) for correlated samples.
@@ -105,7 +109,7 @@ def quiet_start(x: np.ndarray) -> int:
     d = head - head.mean()
     rho = float(d[:-1] @ d[1:]) / float(d @ d) if float(d @ d) > 0 else 0.0
     g = min(float(SMOOTHING), max(1.0, (1 + rho) / (1 - rho) if rho < 1 else float(SMOOTHING)))
-    away = np.flatnonzero(np.abs(smooth) > 1.5 * scale * math.sqrt(g))  # coloured: the average scatters more
+    away = np.flatnonzero(np.abs(smooth) > DEPARTURE * scale * math.sqrt(g))  # coloured: the average scatters more
     end = int(away[0]) if len(away) else len(x)
     end = int(QUIET_KEPT * end)  # the last part may hold the first arrival's foot, below the threshold
     if end < QUIET_SAMPLES:
@@ -119,6 +123,21 @@ def _detrended(x: np.ndarray) -> np.ndarray:
     t = np.arange(len(x), dtype=float)
     a = np.stack([np.ones_like(t), t], axis=1)
     return x - a @ np.linalg.lstsq(a, x, rcond=None)[0]
+
+
+def quiet_rms(x: np.ndarray) -> float:
+    """The level of a quiet stretch: 1.4826 x the median absolute deviation of `x` after a straight line is removed."""
+    seg = _detrended(np.asarray(x, dtype=float))
+    return 1.4826 * float(np.median(np.abs(seg - np.median(seg))))
+
+
+def differences_rms(r: np.ndarray, noise: Noise) -> float:
+    """The rms of the noise in `r` (`noise`'s colour), in `r`'s units: 1.4826 x the median absolute deviation of its
+    first differences / sqrt(2 (1 - rho_1)), rho_1 the noise's lag-1 correlation (the differences keep the noise and
+    drop a slow part; the median ignores sharp impulses)."""
+    rho = float(noise.autocorrelation(1)[1])
+    d = np.diff(np.asarray(r, dtype=float))
+    return 1.4826 * float(np.median(np.abs(d - np.median(d)))) / math.sqrt(2.0 * (1.0 - rho))
 
 
 def yule_walker(x: np.ndarray, order: int) -> np.ndarray:
@@ -143,25 +162,57 @@ def yule_walker(x: np.ndarray, order: int) -> np.ndarray:
     return best
 
 
-def spectral_level(x: np.ndarray, sample_rate: float) -> float:
-    """sqrt of the Hann periodogram's mean above fs/4, normalised so white noise of rms s gives s."""
+def _periodogram(x: np.ndarray, sample_rate: float) -> tuple[np.ndarray, np.ndarray]:
+    """(frequencies [Hz], Hann periodogram normalised so white noise of rms s has the mean s^2 in every bin)."""
     w = np.hanning(len(x))
     spectrum = np.abs(np.fft.rfft((x - x.mean()) * w)) ** 2 / float(w @ w)
-    f = np.fft.rfftfreq(len(x), 1.0 / sample_rate)
+    return np.fft.rfftfreq(len(x), 1.0 / sample_rate), spectrum
+
+
+def spectral_level(x: np.ndarray, sample_rate: float) -> float:
+    """sqrt of the Hann periodogram's mean above fs/4, normalised so white noise of rms s gives s."""
+    f, spectrum = _periodogram(x, sample_rate)
     band = (f >= sample_rate / 4) & (f < sample_rate / 2)
     return float(math.sqrt(np.mean(spectrum[band]))) if band.any() else float("nan")
 
 
-def _model_band_level(ar: np.ndarray) -> float:
-    """sqrt of the mean PSD above fs/4 of unit-rms noise of colour `ar` (white: 1)."""
+def _model_band_level(ar: np.ndarray, low: float = 0.25, high: float = 0.5) -> float:
+    """sqrt of the mean PSD between `low` and `high` x fs of unit-rms noise of colour `ar` (white: 1)."""
     h = Noise(1.0, "", ar).impulse
     spectrum = np.abs(np.fft.rfft(h, 4096)) ** 2
-    band = spectrum[len(spectrum) // 2 :]
-    return float(math.sqrt(np.mean(band)))
+    f = np.fft.rfftfreq(4096)
+    return float(math.sqrt(np.mean(spectrum[(f >= low) & (f < high)])))
 
 
-def estimate_noise(x: np.ndarray, sample_rate: float, colour: Noise | None = None) -> Noise:
-    """The noise of channel `x` (see the module text); `colour`: another channel's, borrowed without a quiet start."""
+#: A drive channel's noise is read between `DRIVE_BAND` x the drive frequency and fs/4 (see `estimate_noise`).
+DRIVE_BAND = 2.0
+
+
+#: Fewest periodogram bins in that band.
+DRIVE_BAND_BINS = 32
+
+
+def _drive_band_level(x: np.ndarray, sample_rate: float, frequency: float) -> tuple[float, float, float]:
+    """(sqrt of the periodogram's median / ln 2 between `DRIVE_BAND` f and fs/4, the band's edges [Hz]); nan when
+    the band holds fewer than `DRIVE_BAND_BINS` bins."""
+    low, high = DRIVE_BAND * frequency, sample_rate / 4
+    f, spectrum = _periodogram(x, sample_rate)
+    band = (f >= low) & (f < high)
+    if int(band.sum()) < DRIVE_BAND_BINS:
+        return float("nan"), low, high
+    return float(math.sqrt(np.median(spectrum[band]) / math.log(2.0))), low, high
+
+
+def estimate_noise(x: np.ndarray, sample_rate: float, colour: Noise | None = None,
+                   drive_frequency: float | None = None) -> Noise:  # fmt: skip
+    """The noise of channel `x` (see the module text); `colour`: another channel's, borrowed without a quiet start.
+
+    `drive_frequency` [Hz] says the channel holds only the drive (the horn tip): without a quiet start its level is
+    then read between `DRIVE_BAND` x f and fs/4, above the drive's line, by the periodogram's median (which the
+    drive's harmonics hardly move; a chi-square of 2 degrees of freedom has its median at ln 2 x its mean), not
+    above fs/4: a decoder's low-pass takes the upper band down (measured: 1.8 mm/s read above fs/4 for 3 mm/s
+    under a 1.5 MHz low-pass at 5 MHz), and the drive's integral, which sets every static approach, feels the noise
+    at low frequencies."""
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     if len(x) < 32:
@@ -175,7 +226,7 @@ def estimate_noise(x: np.ndarray, sample_rate: float, colour: Noise | None = Non
             quiet = 0
     if quiet:
         seg = _detrended(x[:quiet])
-        rms = 1.4826 * float(np.median(np.abs(seg - np.median(seg))))
+        rms = quiet_rms(x[:quiet])
         order = int(min(AR_ORDER, quiet // 16))
         ar = yule_walker(seg, order) if order else np.ones(1)
         noise = Noise(rms, f"MAD of the {quiet} quiet samples before the channel leaves its starting level "
@@ -184,9 +235,14 @@ def estimate_noise(x: np.ndarray, sample_rate: float, colour: Noise | None = Non
         noise.level = float(np.mean(x[:quiet]))
         noise.level_sigma = rms * math.sqrt(noise.long_run / quiet)
         return noise
+    coloured = colour is not None and len(colour.ar) > 1
+    ar = colour.ar.copy() if coloured else np.ones(1)
+    which = "with the output channel's colour" if coloured else "white assumed"
+    if drive_frequency is not None and math.isfinite(drive_frequency):
+        level, low, high = _drive_band_level(x, sample_rate, drive_frequency)
+        if math.isfinite(level):
+            rms = level / _model_band_level(ar, low / sample_rate, high / sample_rate)
+            return Noise(rms, f"no quiet start: the periodogram's median between {low / 1e3:.0f} kHz and fs/4 = "
+                         f"{high / 1e3:.0f} kHz, above the drive's line ({which})", ar)  # fmt: skip
     band = spectral_level(x, sample_rate)
-    if colour is not None and len(colour.ar) > 1:
-        h_rms = 1.0 / _model_band_level(colour.ar)  # the band level of unit-rms noise of that colour is 1 / h_rms
-        return Noise(band * h_rms, "no quiet start: the spectrum above fs/4, with the output channel's colour",
-                     colour.ar.copy())  # fmt: skip
-    return Noise(band, "no quiet start: the spectrum above fs/4 (white assumed)")
+    return Noise(band / _model_band_level(ar), f"no quiet start: the spectrum above fs/4 ({which})", ar)
