@@ -63,9 +63,11 @@ def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, in
 
     One pass over the contacts j = 0..N per step: sphere j's new position (the tip left of contact
     0, the wall right of contact N), contact j's force, then sphere j-1's new acceleration and
-    velocity (both its contacts are known by then): one site of the contact law, inlined once. The
-    velocity-dependent forces at t_{n+1} (contact damping, the holder's drag) take the velocity
-    v_n + dt_predict a_n: dt_predict = dt, the predicted velocity (granchain's default), or dt / 2,
+    velocity (both its contacts are known by then). The tip's contact and the wall's are peeled off the
+    loop: with them inside it (two branches on j) LLVM did not vectorise the pass, and at N = 200 on an
+    AMD EPYC (znver5) the steps took 2.70 ns a sphere-step against 0.56 peeled, the same bits (at N = 10
+    both 2.9 ns). The velocity-dependent forces at t_{n+1} (contact damping, the holder's drag) take the
+    velocity v_n + dt_predict a_n: dt_predict = dt, the predicted velocity (granchain's default), or dt / 2,
     the half-step velocity of the paper's scheme (`solver.damping_velocity`); both keep the scheme
     second order. Each step moves the plastic
     history (`plastic`, with `plasticity`). The arrays are unpacked by the caller (a NamedTuple
@@ -75,22 +77,29 @@ def verlet_steps(effects, u, v, a, force, horn_u, horn_v, lo, hi, k, d0, lam, in
     half_dt = 0.5 * dt
     half_dt2 = 0.5 * dt * dt
     drag, friction, inverse_slip = holder[0], holder[1], 1.0 / holder[2]
+    first = np.int64(0)  # not a literal 0, which would type the contact law's plastic part once more for it
     for s in range(lo, hi):
-        u_left, p_left, f_left = horn_u[s], horn_v[s], 0.0  # contact 0's left side is the tip
-        for j in range(n + 1):
-            if j < n:
-                uj = u[j] + (dt * v[j] + half_dt2 * a[j])
-                u[j] = uj
-                pj = v[j] + dt_predict * a[j]
-            else:  # the wall
-                uj, pj = 0.0, 0.0
+        u_left = u[0] + (dt * v[0] + half_dt2 * a[0])  # contact 0: the tip on sphere 0
+        u[0] = u_left
+        p_left = v[0] + dt_predict * a[0]
+        f_left = contact_force(effects, horn_u[s] - u_left, horn_v[s] - p_left, k[0], d0[0], lam, plastic, first,
+                               True)  # fmt: skip
+        force[0] = f_left
+        for j in range(1, n):
+            uj = u[j] + (dt * v[j] + half_dt2 * a[j])
+            u[j] = uj
+            pj = v[j] + dt_predict * a[j]
             f = contact_force(effects, u_left - uj, p_left - pj, k[j], d0[j], lam, plastic, j, True)
             force[j] = f
-            if j > 0:
-                a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
-                v[j - 1] += half_dt * (a[j - 1] + a_new)
-                a[j - 1] = a_new
+            a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
+            v[j - 1] += half_dt * (a[j - 1] + a_new)
+            a[j - 1] = a_new
             u_left, p_left, f_left = uj, pj, f
+        f = contact_force(effects, u_left, p_left, k[n], d0[n], lam, plastic, n, True)  # contact N: the wall
+        force[n] = f
+        a_new = (f_left - f - holder_force(effects, p_left, drag, friction, inverse_slip)) * inv_m
+        v[n - 1] += half_dt * (a[n - 1] + a_new)
+        a[n - 1] = a_new
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
