@@ -69,7 +69,12 @@ class MisfitTest:
         )
         return (f"misfit test: the residual is {verdict} (Ljung-Box Q = {self.q:.1f} over lags {FIRST_LAG}-"
                 f"{FIRST_LAG + LAGS - 1} of the whitened residual, p = {self.p:.2g} against {self.nulls} null "
-                f"residuals{level}; each flagged below p = {self.threshold:.2g}, {FALSE_ALARM:g} in all)")  # fmt: skip
+                f"residuals{level}; {self._rule()})")  # fmt: skip
+
+    def _rule(self) -> str:
+        if math.isfinite(self.level_p):
+            return f"each flagged below p = {self.threshold:.2g}, {FALSE_ALARM:g} in all"
+        return f"flagged below p = {FALSE_ALARM:g}"
 
     def warning(self) -> str:
         shape = "; ".join(self.looks_like) if self.looks_like else "no single pattern (a broad misfit)"
