@@ -160,7 +160,7 @@ def misfit_test(residual: np.ndarray, noise: Noise, rate: float, frequency: floa
         spread = max(float(np.std(null_levels, ddof=1)), 1e-12)
         level = math.exp(0.5 * (got_level - float(np.median(null_levels))))
         level_p = float(norm.sf((got_level - float(np.mean(null_levels))) / spread))
-    threshold = FALSE_ALARM / (2 if math.isfinite(level_p) else 1)
-    flagged = p < threshold or level_p < threshold
     named = sorted((k for k in z if z[k] > FEATURE_Z), key=lambda k: -z[k])
-    return MisfitTest(q, p, len(nulls), flagged, z, [_describe(k, got[k], frequency) for k in named], level, level_p)
+    test = MisfitTest(q, p, len(nulls), False, z, [_describe(k, got[k], frequency) for k in named], level, level_p)
+    test.flagged = p < test.threshold or level_p < test.threshold
+    return test
