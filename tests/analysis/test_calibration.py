@@ -80,6 +80,14 @@ def test_the_drive_channels_noise_without_a_quiet_start_is_read_above_the_drive_
         assert estimate_noise(x, 5e6, white).rms < 0.7 * 3e-3
         plain = estimate_noise(_tip(3000) + 1e-3 * rng.standard_normal(3000), RATE, white, F)
         assert abs(plain.rms / 1e-3 - 1) < 0.1, plain
+    # an output's colour is lent to the drive channel only from a quiet start of LEND_SAMPLES or more
+    from granchain_ros.analysis.calibration.noise import LEND_SAMPLES
+
+    ar = np.array([1.0, -0.5])
+    short = estimate_noise(x, 5e6, Noise(1.0, "output", ar, LEND_SAMPLES - 1), F)
+    long = estimate_noise(x, 5e6, Noise(1.0, "output", ar, LEND_SAMPLES), F)
+    assert len(short.ar) == 1 and "white assumed" in short.method, short
+    assert np.array_equal(long.ar, ar) and "with the output channel's colour" in long.method, long
 
 
 def test_without_a_quiet_start_the_floor_is_the_fitted_residuals_level_less_the_input_noises_share():

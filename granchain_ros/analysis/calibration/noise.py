@@ -38,6 +38,12 @@ QUIET_STATIONARY = 3.0
 #: pre-trigger) looks quiet to the moving average for a few microseconds, and is far above that level.
 QUIET_CONSISTENT = 2.0
 
+#: Fewest quiet samples whose colour the drive channel borrows: the input's offset, drift and refits feel the noise
+#: at low frequencies, where an AR model of a short quiet start is rough (measured: from 48 samples under a 1.5 MHz
+#: low-pass, rho_1 = -0.08 where the decoder's is about +0.3, and the input offset's sigma 0.095 mm/s against a
+#: scatter of 0.19). Below it the drive channel is drawn white at its level between 2 f and fs/4.
+LEND_SAMPLES = 192
+
 #: Highest AR order of the colour model (a 2nd-order low-pass is ARMA(2, 2): a few more AR terms stand for it).
 AR_ORDER = 8
 
@@ -236,6 +242,8 @@ def estimate_noise(x: np.ndarray, sample_rate: float, colour: Noise | None = Non
         noise.level_sigma = rms * math.sqrt(noise.long_run / quiet)
         return noise
     coloured = colour is not None and len(colour.ar) > 1
+    if coloured and drive_frequency is not None and colour.quiet < LEND_SAMPLES:
+        coloured = False  # too short a quiet start to carry its colour down to the drive's low frequencies
     ar = colour.ar.copy() if coloured else np.ones(1)
     which = "with the output channel's colour" if coloured else "white assumed"
     if drive_frequency is not None and math.isfinite(drive_frequency):
