@@ -133,7 +133,10 @@ def _detrended(x: np.ndarray) -> np.ndarray:
 
 def quiet_rms(x: np.ndarray) -> float:
     """The level of a quiet stretch: 1.4826 x the median absolute deviation of `x` after a straight line is removed."""
-    seg = _detrended(np.asarray(x, dtype=float))
+    return _mad_rms(_detrended(np.asarray(x, dtype=float)))
+
+
+def _mad_rms(seg: np.ndarray) -> float:
     return 1.4826 * float(np.median(np.abs(seg - np.median(seg))))
 
 
@@ -232,7 +235,7 @@ def estimate_noise(x: np.ndarray, sample_rate: float, colour: Noise | None = Non
             quiet = 0
     if quiet:
         seg = _detrended(x[:quiet])
-        rms = quiet_rms(x[:quiet])
+        rms = _mad_rms(seg)  # `quiet_rms` of the stretch, its line removed once
         order = int(min(AR_ORDER, quiet // 16))
         ar = yule_walker(seg, order) if order else np.ones(1)
         noise = Noise(rms, f"MAD of the {quiet} quiet samples before the channel leaves its starting level "
