@@ -638,7 +638,9 @@ def test_node_executables_refuse_bad_parameters_in_one_line_and_run_good_ones(co
             out, err = proc.communicate(timeout=batch_seconds)
             lines = err.splitlines()
             if proc.returncode != 2 or len(lines) != 1 or not lines[0].startswith("granchain: ") or said not in err:
-                problems.append(f"{' '.join(args)}: exit {proc.returncode}: {err[-500:]!r} (wanted {said!r})")
+                # a crash (a signal: a negative exit) ends with faulthandler's module list; its traceback comes first
+                shown = err[:3000] if proc.returncode < 0 else err[-500:]
+                problems.append(f"{' '.join(args)}: exit {proc.returncode}: {shown!r} (wanted {said!r})")
         time.sleep(3)  # the valid ones must still be running
         for k, args in enumerate(valid):
             proc = started[args]
